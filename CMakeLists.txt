@@ -1,0 +1,69 @@
+# One build for the whole project: engine-neutral core, LIGGGHTS plugin, (next) OpenFOAM solver.
+cmake_minimum_required(VERSION 3.18)
+project(rfbCoating VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(RFB_WITH_LIGGGHTS "Build the LIGGGHTS plugin (needs Debian's libliggghts-dev)" ON)
+
+# ---- dependencies: every failure names the Debian package that provides the missing piece
+find_package(MPI COMPONENTS CXX)
+if(NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "MPI (C++) not found: install Debian's Open MPI with\n"
+                      "  apt-get install openmpi-bin libopenmpi-dev\n"
+                      "or run scripts/setup.sh, which installs everything this build needs.")
+endif()
+
+find_package(GTest)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "GoogleTest not found: apt-get install libgtest-dev")
+endif()
+
+if(RFB_WITH_LIGGGHTS)
+  find_path(LIGGGHTS_INCLUDE_DIR NAMES lammps.h fix.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+  find_library(LIGGGHTS_LIBRARY NAMES liggghts)
+  find_program(LIGGGHTS_EXECUTABLE NAMES liggghts)
+  if(NOT LIGGGHTS_INCLUDE_DIR OR NOT EXISTS "${LIGGGHTS_INCLUDE_DIR}/modify.h")
+    message(FATAL_ERROR "LIGGGHTS headers not found in /usr/include/liggghts: apt-get install libliggghts-dev")
+  endif()
+  if(NOT LIGGGHTS_LIBRARY)
+    message(FATAL_ERROR "libliggghts not found: apt-get install libliggghts-dev")
+  endif()
+  if(NOT LIGGGHTS_EXECUTABLE)
+    message(FATAL_ERROR "/usr/bin/liggghts not found (the stock binary the tests compare against): "
+                        "apt-get install liggghts")
+  endif()
+  execute_process(COMMAND dpkg-query -W -f=${Version} libliggghts-dev
+                  OUTPUT_VARIABLE LIGGGHTS_PACKAGE_VERSION ERROR_QUIET)
+  if(LIGGGHTS_PACKAGE_VERSION AND NOT LIGGGHTS_PACKAGE_VERSION MATCHES "^3\\.8\\.")
+    message(FATAL_ERROR "libliggghts-dev ${LIGGGHTS_PACKAGE_VERSION} installed; this build is made "
+                        "for Debian 12's LIGGGHTS 3.8 (its class layouts are checked by a test)")
+  endif()
+  message(STATUS "LIGGGHTS: ${LIGGGHTS_LIBRARY} (Debian package ${LIGGGHTS_PACKAGE_VERSION})")
+  add_library(LIGGGHTS::liggghts UNKNOWN IMPORTED)
+  # No defines on purpose: the Debian library was built without SUPERQUADRIC/NONSPHERICAL flags.
+  set_target_properties(LIGGGHTS::liggghts PROPERTIES
+    IMPORTED_LOCATION "${LIGGGHTS_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${LIGGGHTS_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+endif()
+
+find_package(Python3 COMPONENTS Interpreter)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(coupling)
+if(RFB_WITH_LIGGGHTS)
+  add_subdirectory(liggghts-plugin)
+endif()
+add_subdirectory(tests)
+# openfoam-solver/ joins here once the OpenFOAM build lands (see the open issue).

@@ -1,0 +1,8 @@
+# Engine-neutral physics kernels: no OpenFOAM or LIGGGHTS header may be included here.
+add_library(rfbCoupling STATIC
+  RotatingFrame.cpp
+  SprayCone.cpp
+  SprayShadow.cpp
+  CoatingStatistics.cpp)
+target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(rfbCoupling PRIVATE -Wall -Wextra)

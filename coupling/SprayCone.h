@@ -1,0 +1,35 @@
+// SprayCone: the conical spray zone of the paper (Fig. 1): apex, unit axis, height along the
+// axis and half-angle. A particle is in the zone while its centre is inside the cone.
+#pragma once
+
+#include "Vector3.h"
+
+namespace rfb {
+
+class RotatingFrame;
+
+class SprayCone {
+public:
+    // halfAngle in radians, 0 < halfAngle < pi/2; height > 0; axis need not be unit.
+    SprayCone(const Vector3& apex, const Vector3& axis, double height, double halfAngle);
+
+    const Vector3& apex() const { return apex_; }
+    const Vector3& axis() const { return axis_; }
+    double height() const { return height_; }
+    double halfAngle() const { return halfAngle_; }
+    double tanHalfAngle() const { return tanHalfAngle_; }
+
+    bool contains(const Vector3& point) const;
+
+    // The same lab-fixed cone seen from a rotating frame that has turned by `angle`.
+    SprayCone inFrame(const RotatingFrame& frame, double angle) const;
+
+    // Two unit vectors completing `axis` to a right-handed orthonormal basis (e1, e2, axis).
+    void basis(Vector3& e1, Vector3& e2) const;
+
+private:
+    Vector3 apex_, axis_;
+    double height_, halfAngle_, tanHalfAngle_;
+};
+
+}  // namespace rfb

@@ -1,0 +1,408 @@
+/* fix spray/coating
+   Zone: a cone given in the lab (paper Fig. 4); with `frame` it is turned into the rotating
+   frame every step. Models:
+     residence  C_m += 1 per DEM step with the centre in the zone (the paper's, eq. 19)
+     flux R     R dt kg per step shared by the particles in the zone in proportion to their
+                projected area pi r^2 (sprayed = deposited + overspray, to round-off)
+     shadow R N R dt kg per step carried by N rays from the apex; a ray feeds only the first
+                particle it meets, so particles hidden behind others stay dry */
+
+#include "fix_spray_coating.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "argument_parser.h"
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "fix_rotating_frame.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+const char *usageCone = "cone apex X Y Z axis Ax Ay Az height H halfangle DEG";
+
+struct ConeInput {
+  rfb::Vector3 apex, axis;
+  double height = 0.0, halfAngleDegrees = 0.0;
+};
+
+// The cone keywords: all four are required, in any order, right after `cone`.
+ConeInput parseCone(rfb::ArgumentParser &parser)
+{
+  ConeInput cone;
+  bool seen[4] = {false, false, false, false};
+  const char *names[4] = {"apex", "axis", "height", "halfangle"};
+  while (!parser.done()) {
+    const char *key = parser.peek();
+    int which = -1;
+    for (int k = 0; k < 4; k++)
+      if (strcmp(key, names[k]) == 0) which = k;
+    if (which < 0) break;
+    parser.keyword();
+    if (which == 0) {
+      cone.apex = {parser.number(key, "apex X Y Z"), parser.number(key, "apex X Y Z"),
+                   parser.number(key, "apex X Y Z")};
+    } else if (which == 1) {
+      cone.axis = {parser.number(key, "axis Ax Ay Az"), parser.number(key, "axis Ax Ay Az"),
+                   parser.number(key, "axis Ax Ay Az")};
+      if (!(rfb::norm(cone.axis) > 0.0)) parser.fail(key, "has zero length");
+    } else if (which == 2) {
+      cone.height = parser.positive(key, "height H (m)");
+    } else {
+      cone.halfAngleDegrees = parser.number(key, "halfangle DEG, 0 < DEG < 90");
+      if (!(cone.halfAngleDegrees > 0.0 && cone.halfAngleDegrees < 90.0))
+        parser.fail(key, "must be in (0, 90) degrees");
+    }
+    seen[which] = true;
+  }
+  for (int k = 0; k < 4; k++)
+    if (!seen[k]) parser.fail(names[k], std::string("is required after 'cone' (usage: ") + usageCone + ")");
+  return cone;
+}
+
+}  // namespace
+
+FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg),
+      cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
+      model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
+      file_(nullptr), fileEvery_(0), sprayedMass_(0.0), oversprayMass_(0.0),
+      statisticsStep_(-1), inZoneLocal_(0)
+{
+  if (!atom->radius_flag)
+    error->all(FLERR, "Fix spray/coating requires atom_style sphere or granular");
+  parse(narg, arg);
+  for (double &s : statistics_) s = 0.0;
+  propertyId_ = std::string(id) + "_coating";
+
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = NOUTPUT;
+  global_freq = 1;
+  extvector = 0;
+  peratom_flag = 1;
+  size_peratom_cols = NCOLUMNS;
+  peratom_freq = 1;
+  nevery = 1;
+  time_depend = 1;
+
+  if (!fileName_.empty() && comm->me == 0) {
+    file_ = fopen(fileName_.c_str(), "w");
+    if (!file_)
+      error->one(FLERR, ("Fix spray/coating keyword 'file': cannot open '" + fileName_ +
+                         "' for writing: " + strerror(errno)).c_str());
+    fprintf(file_, "step,time,meanCoating,stdCoating,Cv,uncoatedFraction,meanCirculationTime,"
+                   "entries,inZone,depositedTotal,sprayedTotal\n");
+    fflush(file_);
+  }
+}
+
+FixSprayCoating::~FixSprayCoating()
+{
+  if (file_) fclose(file_);
+}
+
+void FixSprayCoating::parse(int narg, char **arg)
+{
+  rfb::ArgumentParser parser(error, "spray/coating", narg, arg, 3);
+  if (narg < 4 || strcmp(arg[3], "cone") != 0)
+    error->all(FLERR, (std::string("Illegal fix spray/coating command: expected 'cone' first (usage: "
+                                   "fix ID group spray/coating ") + usageCone +
+                       " [frame FRAME-ID] [model residence | model flux RATE | model shadow RATE NRAYS]"
+                       " [file FILE every N])").c_str());
+  parser.keyword();
+  const ConeInput cone = parseCone(parser);
+  try {
+    cone_ = rfb::SprayCone(cone.apex, cone.axis, cone.height, cone.halfAngleDegrees * M_PI / 180.0);
+  } catch (const std::exception &e) {
+    parser.fail("cone", e.what());
+  }
+  while (!parser.done()) {
+    const char *key = parser.keyword();
+    if (strcmp(key, "frame") == 0) {
+      frameId_ = parser.word(key, "frame FRAME-ID (ID of a fix rotating/frame)");
+    } else if (strcmp(key, "model") == 0) {
+      const std::string name = parser.word(key, "model residence | flux RATE | shadow RATE NRAYS");
+      if (name == "residence") {
+        model_ = RESIDENCE;
+      } else if (name == "flux") {
+        model_ = FLUX;
+        sprayRate_ = parser.positive(key, "model flux RATE (kg/s)");
+      } else if (name == "shadow") {
+        model_ = SHADOW;
+        sprayRate_ = parser.positive(key, "model shadow RATE NRAYS");
+        rays_ = static_cast<int>(parser.integer(key, "model shadow RATE NRAYS", 1));
+        if (rays_ > 10000000) parser.fail(key, "NRAYS must be <= 10000000");
+      } else {
+        parser.fail(key, "expects residence, flux or shadow, got '" + name + "'");
+      }
+    } else if (strcmp(key, "file") == 0) {
+      fileName_ = parser.word(key, "file FILE every N");
+      const char *every = parser.word(key, "file FILE every N");
+      if (strcmp(every, "every") != 0)
+        parser.fail(key, std::string("expects 'every N' after the file name, got '") + every + "'");
+      fileEvery_ = static_cast<int>(parser.integer("every", "file FILE every N", 1));
+    } else {
+      parser.fail(key, "is unknown (known: cone frame model file)");
+    }
+  }
+  if (model_ == SHADOW) shadow_.reset(new rfb::SprayShadow(cone_, rays_));
+}
+
+void FixSprayCoating::post_create()
+{
+  // Per-particle state lives in a fix property/atom: it migrates with the particles and is
+  // kept in restart files. Columns: C_m, passes, time in zone, last exit (-1: never), in zone.
+  Fix *existing = modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector",
+                                            NCOLUMNS, 0, style, false);
+  if (existing) {
+    property_ = static_cast<FixPropertyAtom *>(existing);
+    return;
+  }
+  std::vector<std::string> words = {propertyId_, "all", "property/atom", propertyId_, "vector",
+                                    "yes", "no", "no", "0", "0", "0", "-1", "0"};
+  std::vector<char *> fixarg;
+  for (auto &w : words) fixarg.push_back(&w[0]);
+  property_ = modify->add_fix_property_atom(static_cast<int>(fixarg.size()), fixarg.data(), style);
+}
+
+int FixSprayCoating::setmask() { return END_OF_STEP; }
+
+void FixSprayCoating::init()
+{
+  property_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", NCOLUMNS, 0, style, false));
+  if (!property_)
+    error->all(FLERR, ("Fix spray/coating: its per-particle store (fix " + propertyId_ +
+                       ") was deleted; do not unfix it").c_str());
+  frame_ = nullptr;
+  if (!frameId_.empty()) {
+    const int index = modify->find_fix(frameId_.c_str());
+    if (index < 0)
+      error->all(FLERR, ("Illegal fix spray/coating command: keyword 'frame': no fix with ID '" +
+                         frameId_ + "'").c_str());
+    if (strcmp(modify->fix[index]->style, "rotating/frame") != 0)
+      error->all(FLERR, ("Illegal fix spray/coating command: keyword 'frame': fix '" + frameId_ +
+                         "' is " + modify->fix[index]->style + ", not rotating/frame").c_str());
+    frame_ = static_cast<FixRotatingFrame *>(modify->fix[index]);
+  }
+}
+
+double **FixSprayCoating::coatingArray()
+{
+  array_atom = property_->array_atom;  // re-fetched: the store grows when atoms arrive
+  return array_atom;
+}
+
+void FixSprayCoating::setup(int)
+{
+  coatingArray();
+  statisticsStep_ = -1;
+}
+
+double FixSprayCoating::now() const { return update->atime + (update->ntimestep - update->atimestep) * update->dt; }
+
+rfb::SprayCone FixSprayCoating::currentCone() const
+{
+  return frame_ ? cone_.inFrame(frame_->frame(), frame_->angle()) : cone_;
+}
+
+void FixSprayCoating::end_of_step()
+{
+  updateZone(true);
+  statisticsStep_ = -1;
+  if (fileEvery_ > 0 && update->ntimestep % fileEvery_ == 0) writeRow();
+}
+
+void FixSprayCoating::updateZone(bool count)
+{
+  double **state = coatingArray();
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt, t = now();
+  const rfb::SprayCone cone = currentCone();
+  inZoneLocal_ = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const bool inside = cone.contains({x[i][0], x[i][1], x[i][2]});
+    const bool wasInside = state[i][IN_ZONE] != 0.0;
+    if (inside && !wasInside) {
+      state[i][PASSES] += 1.0;
+      tallyLocal_.entry(state[i][LAST_EXIT], t);
+    } else if (!inside && wasInside) {
+      state[i][LAST_EXIT] = t;
+    }
+    state[i][IN_ZONE] = inside ? 1.0 : 0.0;
+    if (!inside) continue;
+    inZoneLocal_++;
+    if (!count) continue;
+    state[i][TIME_IN_ZONE] += dt;
+    if (model_ == RESIDENCE) state[i][COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
+  }
+  if (!count) return;
+  if (model_ == FLUX) depositFlux(cone);
+  else if (model_ == SHADOW) depositShadow(cone);
+}
+
+void FixSprayCoating::depositFlux(const rfb::SprayCone &)
+{
+  double **state = array_atom;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double mass = sprayRate_ * update->dt;
+  double areaLocal = 0.0, area = 0.0;
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && state[i][IN_ZONE] != 0.0) areaLocal += M_PI * radius[i] * radius[i];
+  MPI_Allreduce(&areaLocal, &area, 1, MPI_DOUBLE, MPI_SUM, world);
+  sprayedMass_ += mass;
+  if (area == 0.0) {
+    oversprayMass_ += mass;
+    return;
+  }
+  for (int i = 0; i < nlocal; i++)
+    if ((mask[i] & groupbit) && state[i][IN_ZONE] != 0.0)
+      state[i][COATING] += mass * (M_PI * radius[i] * radius[i]) / area;
+}
+
+void FixSprayCoating::depositShadow(const rfb::SprayCone &cone)
+{
+  double **state = array_atom;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  std::vector<rfb::Vector3> centres;
+  std::vector<double> radii;
+  std::vector<int> owner;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((mask[i] & groupbit) && state[i][IN_ZONE] != 0.0) {
+      centres.push_back({x[i][0], x[i][1], x[i][2]});
+      radii.push_back(radius[i]);
+      owner.push_back(i);
+    }
+  const std::vector<rfb::SprayShadow::Hit> hits = shadow_->firstHits(cone, centres, radii);
+  const int nrays = shadow_->rayCount();
+  const double massPerRay = sprayRate_ * update->dt / nrays;
+  sprayedMass_ += sprayRate_ * update->dt;
+
+  // The nearest hit over all ranks wins each ray (MINLOC: ties go to the lower rank).
+  struct DistanceRank { double distance; int rank; };
+  std::vector<DistanceRank> local(nrays), global(nrays);
+  const double none = std::numeric_limits<double>::max();
+  for (int r = 0; r < nrays; r++)
+    local[r] = {hits[r].particle >= 0 ? hits[r].distance : none, comm->me};
+  if (comm->nprocs > 1)
+    MPI_Allreduce(local.data(), global.data(), nrays, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  else
+    global = local;
+  for (int r = 0; r < nrays; r++) {
+    if (global[r].distance == none) {
+      oversprayMass_ += massPerRay;
+      continue;
+    }
+    if (global[r].rank == comm->me) state[owner[hits[r].particle]][COATING] += massPerRay;
+  }
+}
+
+void FixSprayCoating::computeStatistics()
+{
+  if (statisticsStep_ == update->ntimestep) return;
+  double **state = coatingArray();
+  const int *mask = atom->mask;
+  rfb::CoatingMoments moments;
+  double deposited = 0.0;
+  int inZone = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    moments.add(state[i][COATING]);
+    deposited += state[i][COATING];
+    if (state[i][IN_ZONE] != 0.0) inZone++;
+  }
+  // Merge the ranks' moments in rank order: the same answer on every rank.
+  std::vector<double> mine = {moments.count, moments.mean, moments.m2, moments.uncoated};
+  std::vector<double> all(4 * comm->nprocs);
+  MPI_Allgather(mine.data(), 4, MPI_DOUBLE, all.data(), 4, MPI_DOUBLE, world);
+  rfb::CoatingMoments total;
+  for (int p = 0; p < comm->nprocs; p++) {
+    rfb::CoatingMoments part;
+    part.count = all[4 * p];
+    part.mean = all[4 * p + 1];
+    part.m2 = all[4 * p + 2];
+    part.uncoated = all[4 * p + 3];
+    total.merge(part);
+  }
+  double sums[5] = {tallyLocal_.intervals, tallyLocal_.totalTime, tallyLocal_.entries, deposited,
+                    static_cast<double>(inZone)};
+  double sumsAll[5];
+  MPI_Allreduce(sums, sumsAll, 5, MPI_DOUBLE, MPI_SUM, world);
+  rfb::CirculationTally tally;
+  tally.intervals = sumsAll[0] + tallyRestart_.intervals;
+  tally.totalTime = sumsAll[1] + tallyRestart_.totalTime;
+  tally.entries = sumsAll[2] + tallyRestart_.entries;
+
+  statistics_[MEAN] = total.mean;
+  statistics_[STD] = total.standardDeviation();
+  statistics_[CV] = total.coefficientOfVariation();
+  statistics_[UNCOATED] = total.uncoatedFraction();
+  statistics_[CIRCULATION] = tally.meanCirculationTime();
+  statistics_[ENTRIES] = tally.entries;
+  statistics_[IN_ZONE_NOW] = sumsAll[4];
+  statistics_[DEPOSITED] = sumsAll[3];
+  statistics_[SPRAYED] = sprayedMass_;
+  statisticsStep_ = update->ntimestep;
+}
+
+double FixSprayCoating::compute_vector(int n)
+{
+  computeStatistics();
+  return (n >= 0 && n < NOUTPUT) ? statistics_[n] : 0.0;
+}
+
+void FixSprayCoating::writeRow()
+{
+  computeStatistics();  // collective: every rank takes part
+  if (!file_) return;
+  fprintf(file_, BIGINT_FORMAT ",%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.0f,%.0f,%.12g,%.12g\n",
+          update->ntimestep, now(), statistics_[MEAN], statistics_[STD], statistics_[CV],
+          statistics_[UNCOATED], statistics_[CIRCULATION], statistics_[ENTRIES],
+          statistics_[IN_ZONE_NOW], statistics_[DEPOSITED], statistics_[SPRAYED]);
+  fflush(file_);  // whole rows only: a run that stops leaves a valid CSV
+}
+
+void FixSprayCoating::write_restart(FILE *fp)
+{
+  double local[3] = {tallyLocal_.intervals, tallyLocal_.totalTime, tallyLocal_.entries};
+  double sums[3];
+  MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  double state[5] = {sums[0] + tallyRestart_.intervals, sums[1] + tallyRestart_.totalTime,
+                     sums[2] + tallyRestart_.entries, sprayedMass_, oversprayMass_};
+  if (comm->me == 0) {
+    int size = sizeof(state);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(state, sizeof(double), 5, fp);
+  }
+}
+
+void FixSprayCoating::restart(char *buf)
+{
+  double state[5];
+  memcpy(state, buf, sizeof(state));
+  tallyRestart_.intervals = state[0];
+  tallyRestart_.totalTime = state[1];
+  tallyRestart_.entries = state[2];
+  sprayedMass_ = state[3];
+  oversprayMass_ = state[4];
+  tallyLocal_ = rfb::CirculationTally();
+}

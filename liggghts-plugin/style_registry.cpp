@@ -1,0 +1,95 @@
+#include "style_registry.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fix_rotating_frame.h"
+#include "fix_spray_coating.h"
+#include "lammps.h"
+#include "modify.h"
+
+using LAMMPS_NS::Fix;
+using LAMMPS_NS::LAMMPS;
+using LAMMPS_NS::Modify;
+
+namespace {
+
+// Explicit-instantiation access idiom: PrivateMember<Tag, &Modify::fix_map> is explicitly
+// instantiated below, which defines the friend get(Tag) returning the member pointer.
+using FixCreatorFunction = Fix* (*)(LAMMPS*, int, char**);
+using FixMap = std::map<std::string, FixCreatorFunction>;
+
+struct ModifyFixMapTag {
+    using type = FixMap* Modify::*;
+    friend type get(ModifyFixMapTag);
+};
+
+template <typename Tag, typename Tag::type Member>
+struct PrivateMember {
+    friend typename Tag::type get(Tag) { return Member; }
+};
+
+template struct PrivateMember<ModifyFixMapTag, &Modify::fix_map>;
+
+template <typename T>
+Fix* createFix(LAMMPS* lmp, int narg, char** arg)
+{
+    return new T(lmp, narg, arg);
+}
+
+FixMap* fixMap(LAMMPS* lmp)
+{
+    if (!lmp || !lmp->modify) return nullptr;
+    return lmp->modify->*get(ModifyFixMapTag{});
+}
+
+std::vector<LAMMPS*>& trackedInstances()
+{
+    static std::vector<LAMMPS*> instances;
+    return instances;
+}
+
+const char* const names[] = {"rotating/frame", "spray/coating", nullptr};
+
+}  // namespace
+
+namespace rfb {
+
+void registerStyles(LAMMPS* lmp)
+{
+    FixMap* map = fixMap(lmp);
+    if (!map) return;
+    (*map)["rotating/frame"] = &createFix<LAMMPS_NS::FixRotatingFrame>;
+    (*map)["spray/coating"] = &createFix<LAMMPS_NS::FixSprayCoating>;
+}
+
+bool stylesRegistered(LAMMPS* lmp)
+{
+    FixMap* map = fixMap(lmp);
+    return map && map->count("rotating/frame") && map->count("spray/coating");
+}
+
+void trackInstance(LAMMPS* lmp)
+{
+    auto& list = trackedInstances();
+    if (std::find(list.begin(), list.end(), lmp) == list.end()) list.push_back(lmp);
+    registerStyles(lmp);
+}
+
+void untrackInstance(LAMMPS* lmp)
+{
+    auto& list = trackedInstances();
+    list.erase(std::remove(list.begin(), list.end(), lmp), list.end());
+}
+
+void reregisterTrackedInstances()
+{
+    for (LAMMPS* lmp : trackedInstances())
+        if (lmp->modify && !stylesRegistered(lmp)) registerStyles(lmp);
+}
+
+const char* const* styleNames() { return names; }
+
+}  // namespace rfb

@@ -1,0 +1,85 @@
+// A restarted run continues bit-identically in serial: frame angle, coating state, contacts.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "liggghts_session.h"
+
+using rfbtest::LiggghtsSession;
+
+namespace {
+
+const std::vector<std::string> fixes = {
+    "fix integrate all nve/sphere",
+    "fix wall all wall/gran model hooke/stiffness tangential history "
+    "primitive type 2 ycylinder 0.02 0 0 absolute_damping on",
+    "fix front all wall/gran model hooke/stiffness tangential history "
+    "primitive type 2 yplane -0.005 absolute_damping on",
+    "fix back all wall/gran model hooke/stiffness tangential history "
+    "primitive type 2 yplane 0.005 absolute_damping on",
+    "fix frame all rotating/frame omega 0 40.4 0 gravity 9.81 0 0 -1",
+    "fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.0195 halfangle 30 frame frame"};
+
+void addBed(LiggghtsSession& session)
+{
+    int tag = 1;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+            session.addParticle(tag++, {-0.006 + 0.004 * i, -0.002 + 0.002 * j, 0.012 - 0.0001 * i},
+                                {0.01 * j, 0, 0});
+}
+
+struct Snapshot {
+    std::vector<double> values;
+};
+
+Snapshot snapshot(LiggghtsSession& session)
+{
+    Snapshot s;
+    for (int tag = 1; tag <= session.count(); ++tag) {
+        const auto x = session.position(tag), v = session.velocity(tag);
+        for (double value : {x.x, x.y, x.z, v.x, v.y, v.z}) s.values.push_back(value);
+        for (int c = 0; c < 5; ++c) s.values.push_back(session.fixPerAtom("spray", tag, c));
+    }
+    s.values.push_back(session.fixScalar("frame"));
+    for (int k = 0; k < 9; ++k) s.values.push_back(session.fixVector("spray", k));
+    return s;
+}
+
+}  // namespace
+
+TEST(Restart, restarted_run_continues_bit_identically)
+{
+    const std::string file = rfbtest::temporaryPath("bed.restart");
+    Snapshot straight;
+    {
+        LiggghtsSession session;
+        session.paperSetup(0.03);
+        addBed(session);
+        session.commands(fixes);
+        session.command("run 3000");
+        session.command("write_restart " + file);
+        session.command("run 3000");
+        straight = snapshot(session);
+    }
+    Snapshot restarted;
+    {
+        LiggghtsSession session;
+        session.command("atom_modify map array");  // not kept in restart files
+        session.command("read_restart " + file);
+        // property/global fixes are not restored by read_restart (DEPENDENCIES.md): re-issue.
+        session.commands({"newton off", "atom_modify sort 0 0", "neighbor 0.0005 bin", "neigh_modify delay 0",
+                          "communicate single vel yes"});
+        session.paperContactLaw();
+        session.commands(fixes);
+        session.command("run 3000");
+        restarted = snapshot(session);
+    }
+    std::remove(file.c_str());
+    const double deposited = straight.values[straight.values.size() - 2];  // DEPOSITED
+    EXPECT_GT(deposited, 0.0) << "the bed never met the spray: the test would prove little";
+    ASSERT_EQ(straight.values.size(), restarted.values.size());
+    for (size_t i = 0; i < straight.values.size(); ++i)
+        EXPECT_EQ(straight.values[i], restarted.values[i]) << "value " << i;
+}
