@@ -56,7 +56,11 @@ if(RFB_WITH_LIGGGHTS)
     INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
 endif()
 
-find_package(Python3 COMPONENTS Interpreter)
+# Debian's python3 (with Debian's numpy/matplotlib), not whatever python3 is first on PATH.
+find_program(Python3_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT Python3_EXECUTABLE)
+  message(FATAL_ERROR "Debian's /usr/bin/python3 not found: apt-get install python3 python3-numpy python3-matplotlib")
+endif()
 
 enable_testing()
 include(GoogleTest)

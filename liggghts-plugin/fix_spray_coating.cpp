@@ -11,6 +11,7 @@
 
 #include <mpi.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -97,15 +98,30 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
   nevery = 1;
   time_depend = 1;
 
-  if (!fileName_.empty() && comm->me == 0) {
+  if (!fileName_.empty()) openFile();
+}
+
+void FixSprayCoating::openFile()
+{
+  // Rank 0 opens; every rank learns the outcome so that the error is collective and printed
+  // (error->one aborts before a piped stdout is flushed).
+  int problem = 0;
+  std::string reason;
+  if (comm->me == 0) {
     file_ = fopen(fileName_.c_str(), "w");
-    if (!file_)
-      error->one(FLERR, ("Fix spray/coating keyword 'file': cannot open '" + fileName_ +
-                         "' for writing: " + strerror(errno)).c_str());
-    fprintf(file_, "step,time,meanCoating,stdCoating,Cv,uncoatedFraction,meanCirculationTime,"
-                   "entries,inZone,depositedTotal,sprayedTotal\n");
-    fflush(file_);
+    if (!file_) {
+      problem = 1;
+      reason = strerror(errno);
+    } else {
+      fprintf(file_, "step,time,meanCoating,stdCoating,Cv,uncoatedFraction,meanCirculationTime,"
+                     "entries,inZone,depositedTotal,sprayedTotal\n");
+      fflush(file_);
+    }
   }
+  MPI_Bcast(&problem, 1, MPI_INT, 0, world);
+  if (problem)
+    error->all(FLERR, ("Illegal fix spray/coating command: keyword 'file': cannot open '" + fileName_ +
+                       "' for writing" + (reason.empty() ? "" : ": " + reason)).c_str());
 }
 
 FixSprayCoating::~FixSprayCoating()

@@ -39,6 +39,7 @@ class FixSprayCoating : public Fix {
 
  private:
   void parse(int narg, char **arg);
+  void openFile();
   rfb::SprayCone currentCone() const;
   double now() const;
   void updateZone(bool count);

@@ -10,3 +10,36 @@ add_executable(rfbLiggghtsTests
 target_link_libraries(rfbLiggghtsTests PRIVATE rfbLiggghtsStyles GTest::gtest)
 set_target_properties(rfbLiggghtsTests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(rfbLiggghtsTests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# Header/library layout check (DEPENDENCIES.md): fails when libliggghts and its headers part.
+add_executable(rfbLiggghtsAbiTest ${PROJECT_SOURCE_DIR}/tests/abi/test_liggghts_abi.cpp)
+target_link_libraries(rfbLiggghtsAbiTest PRIVATE rfbLiggghtsStyles GTest::gtest)
+add_test(NAME liggghts_headers_match_library COMMAND rfbLiggghtsAbiTest)
+set_tests_properties(liggghts_headers_match_library PROPERTIES LABELS unit)
+
+# liggghts-rfb against the stock binary, serial and on two ranks.
+set(RFB_TOOLS ${PROJECT_SOURCE_DIR}/tests/tools)
+set(RFB_INPUTS ${PROJECT_SOURCE_DIR}/tests/inputs)
+foreach(np 1 2)
+  add_test(NAME liggghts_rfb_matches_stock_liggghts_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${RFB_TOOLS}/compare_with_stock.py --ours $<TARGET_FILE:liggghts-rfb>
+            --stock ${LIGGGHTS_EXECUTABLE} --input ${RFB_INPUTS}/in.stock_pour --np ${np})
+  set_tests_properties(liggghts_rfb_matches_stock_liggghts_np${np} PROPERTIES LABELS integration
+    PROCESSORS ${np})
+endforeach()
+
+add_test(NAME coating_totals_np1_equal_np2
+  COMMAND ${Python3_EXECUTABLE} ${RFB_TOOLS}/compare_ranks.py --binary $<TARGET_FILE:liggghts-rfb>
+          --input ${RFB_INPUTS}/in.fixed_paths)
+set_tests_properties(coating_totals_np1_equal_np2 PROPERTIES LABELS integration PROCESSORS 2)
+
+# Bad input: one test per line of cases.txt, each must stop with an error naming the keyword.
+file(STRINGS ${PROJECT_SOURCE_DIR}/tests/bad_input/cases.txt _bad_cases REGEX "^[a-z]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/bad_input/cases.txt)
+foreach(line IN LISTS _bad_cases)
+  string(REGEX MATCH "^[^|]+" name "${line}")
+  add_test(NAME bad_input_${name}
+    COMMAND ${Python3_EXECUTABLE} ${RFB_TOOLS}/run_bad_input.py --binary $<TARGET_FILE:liggghts-rfb>
+            --cases ${PROJECT_SOURCE_DIR}/tests/bad_input/cases.txt --case ${name})
+  set_tests_properties(bad_input_${name} PROPERTIES LABELS integration)
+endforeach()

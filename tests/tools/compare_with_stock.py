@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""liggghts-rfb must behave exactly like /usr/bin/liggghts on a stock input (no style of ours).
+
+Runs both on the same input (serially, or with mpirun -np N) and compares their dumps byte for
+byte. Exit 0 when identical; 1 with the first differing line otherwise."""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def run(binary, script, inputs, workdir, np):
+    dump = os.path.join(workdir, "dump.txt")
+    cmd = [binary, "-in", script, "-var", "inputs", inputs, "-var", "dump", dump,
+           "-log", os.path.join(workdir, "log.liggghts"), "-screen", os.path.join(workdir, "screen.txt")]
+    if np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd
+    result = subprocess.run(cmd, cwd=workdir, timeout=600, capture_output=True, text=True, errors="replace")
+    if result.returncode != 0:
+        screen = open(os.path.join(workdir, "screen.txt")).read() if os.path.exists(os.path.join(workdir, "screen.txt")) else ""
+        sys.exit(f"{binary} failed with exit code {result.returncode}:\n{screen[-2000:]}{result.stderr[-2000:]}")
+    with open(dump) as f:
+        return f.read().splitlines()
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--ours", required=True)
+    parser.add_argument("--stock", default="/usr/bin/liggghts")
+    parser.add_argument("--input", required=True)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args()
+    inputs = os.path.dirname(os.path.abspath(args.input))
+    with tempfile.TemporaryDirectory() as a, tempfile.TemporaryDirectory() as b:
+        stock = run(args.stock, os.path.abspath(args.input), inputs, a, args.np)
+        ours = run(os.path.abspath(args.ours), os.path.abspath(args.input), inputs, b, args.np)
+    atoms = sum(1 for line in stock if line and line[0].isdigit() and len(line.split()) == 10)
+    if atoms == 0:
+        sys.exit("stock dump holds no particle rows: the comparison would prove nothing")
+    for number, (s, o) in enumerate(zip(stock, ours), 1):
+        if s != o:
+            sys.exit(f"dumps differ at line {number}:\n  stock: {s}\n  ours:  {o}")
+    if len(stock) != len(ours):
+        sys.exit(f"dumps differ in length: stock {len(stock)} lines, ours {len(ours)}")
+    print(f"identical: {len(stock)} dump lines, {atoms} particle rows, np = {args.np}")
+
+
+if __name__ == "__main__":
+    main()
