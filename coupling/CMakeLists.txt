@@ -3,6 +3,9 @@ add_library(rfbCoupling STATIC
   RotatingFrame.cpp
   SprayCone.cpp
   SprayShadow.cpp
-  CoatingStatistics.cpp)
+  CoatingStatistics.cpp
+  DragLaws.cpp
+  StructuredGrid.cpp
+  Voidage.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rfbCoupling PRIVATE -Wall -Wextra)

@@ -106,40 +106,46 @@ int FixRotatingFrame::setmask()
 
 void FixRotatingFrame::checkIntegrator()
 {
-  // The exact drift replaces nve/sphere's plain drift, so nve/sphere must have run on every
-  // particle of our group just before us.
+  // The exact drift replaces nve/sphere's plain drift, so every particle of our group must be
+  // integrated by a fix nve/sphere defined before us, and by no other integrator.
   const int self = modify->find_fix(id);
-  int integrated = 0;
-  for (int i = 0; i < self; i++)
-    if (strncmp(modify->fix[i]->style, "nve/sphere", 10) == 0) integrated |= modify->fix[i]->groupbit;
+  int before = 0, after = 0, others = 0;
+  std::string otherId;
   for (int i = 0; i < modify->nfix; i++) {
     if (i == self) continue;
-    Fix *other = modify->fix[i];
-    if (i > self && strncmp(other->style, "nve/sphere", 10) == 0 && frame_.rate() > 0.0)
-      error->all(FLERR, "Fix rotating/frame must be defined after the fix nve/sphere it corrects "
-                        "(move the 'fix ... nve/sphere' line above it)");
-    if (other->time_integrate && strncmp(other->style, "nve/sphere", 10) != 0 &&
-        (other->groupbit & groupbit) && frame_.rate() > 0.0)
-      error->all(FLERR, (std::string("Fix rotating/frame works with fix nve/sphere only; fix ") +
-                         other->id + " (" + other->style + ") also integrates its particles").c_str());
-    if (strcmp(other->style, "rotating/frame") == 0)
+    Fix *fix = modify->fix[i];
+    const bool sphere = strncmp(fix->style, "nve/sphere", 10) == 0;
+    if (sphere) (i < self ? before : after) |= fix->groupbit;
+    else if (fix->time_integrate) { others |= fix->groupbit; otherId = fix->id; }
+    if (strcmp(fix->style, "rotating/frame") == 0)
       error->all(FLERR, "Only one fix rotating/frame is allowed");
-    if (strncmp(other->style, "gravity", 7) == 0) {
+    if (strncmp(fix->style, "gravity", 7) == 0) {
       if (hasGravity_)
         error->all(FLERR, (std::string("Fix rotating/frame keyword 'gravity' cannot be used together "
-                                       "with fix gravity (fix ") + other->id + "): use one of them").c_str());
+                                       "with fix gravity (fix ") + fix->id + "): use one of them").c_str());
       if (frame_.rate() > 0.0 && comm->me == 0)
         error->warning(FLERR, "Fix gravity in a rotating frame does not turn with the lab; use "
                               "the 'gravity' keyword of fix rotating/frame instead");
     }
   }
   if (frame_.rate() == 0.0) return;
-  int missing = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && !(atom->mask[i] & integrated)) missing = 1;
-  int anyMissing = 0;
-  MPI_Allreduce(&missing, &anyMissing, 1, MPI_INT, MPI_MAX, world);
-  if (anyMissing)
+  // flags: 1 = not integrated before us, 2 = an nve/sphere after us, 4 = another integrator
+  int local = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (!(atom->mask[i] & before)) local |= 1;
+    if (atom->mask[i] & after) local |= 2;
+    if (atom->mask[i] & others) local |= 4;
+  }
+  int flags = 0;
+  MPI_Allreduce(&local, &flags, 1, MPI_INT, MPI_BOR, world);
+  if (flags & 4)
+    error->all(FLERR, ("Fix rotating/frame works with fix nve/sphere only; fix " + otherId +
+                       " also integrates some of its particles").c_str());
+  if (flags & 2)
+    error->all(FLERR, "Fix rotating/frame must be defined after the fix nve/sphere it corrects "
+                      "(move the 'fix ... nve/sphere' line above it)");
+  if (flags & 1)
     error->all(FLERR, "Fix rotating/frame needs fix nve/sphere on all its particles, defined before it");
 }
 

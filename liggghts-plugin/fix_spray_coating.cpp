@@ -78,7 +78,7 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg),
       cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
       model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
-      file_(nullptr), fileEvery_(0), sprayedMass_(0.0), oversprayMass_(0.0),
+      file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
       statisticsStep_(-1), inZoneLocal_(0)
 {
   if (!atom->radius_flag)
@@ -98,7 +98,6 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
   nevery = 1;
   time_depend = 1;
 
-  if (!fileName_.empty()) openFile();
 }
 
 void FixSprayCoating::openFile()
@@ -107,18 +106,21 @@ void FixSprayCoating::openFile()
   // (error->one aborts before a piped stdout is flushed).
   int problem = 0;
   std::string reason;
+  // A fix restored from a restart file continues the series of the run that wrote it.
+  const bool append = restoredFromRestart_;
   if (comm->me == 0) {
-    file_ = fopen(fileName_.c_str(), "w");
+    file_ = fopen(fileName_.c_str(), append ? "a" : "w");
     if (!file_) {
       problem = 1;
       reason = strerror(errno);
-    } else {
+    } else if (!append || ftell(file_) == 0) {
       fprintf(file_, "step,time,meanCoating,stdCoating,Cv,uncoatedFraction,meanCirculationTime,"
-                     "entries,inZone,depositedTotal,sprayedTotal\n");
+                     "entries,inZone,depositedTotal,sprayedTotal,oversprayTotal\n");
       fflush(file_);
     }
   }
   MPI_Bcast(&problem, 1, MPI_INT, 0, world);
+  fileOpened_ = true;
   if (problem)
     error->all(FLERR, ("Illegal fix spray/coating command: keyword 'file': cannot open '" + fileName_ +
                        "' for writing" + (reason.empty() ? "" : ": " + reason)).c_str());
@@ -170,7 +172,7 @@ void FixSprayCoating::parse(int narg, char **arg)
         parser.fail(key, std::string("expects 'every N' after the file name, got '") + every + "'");
       fileEvery_ = static_cast<int>(parser.integer("every", "file FILE every N", 1));
     } else {
-      parser.fail(key, "is unknown (known: cone frame model file)");
+      parser.fail(key, "is unknown (known after the cone: frame model file)");
     }
   }
   if (model_ == SHADOW) shadow_.reset(new rfb::SprayShadow(cone_, rays_));
@@ -202,6 +204,7 @@ void FixSprayCoating::init()
   if (!property_)
     error->all(FLERR, ("Fix spray/coating: its per-particle store (fix " + propertyId_ +
                        ") was deleted; do not unfix it").c_str());
+  if (!fileName_.empty() && !fileOpened_) openFile();
   frame_ = nullptr;
   if (!frameId_.empty()) {
     const int index = modify->find_fix(frameId_.c_str());
@@ -236,12 +239,12 @@ rfb::SprayCone FixSprayCoating::currentCone() const
 
 void FixSprayCoating::end_of_step()
 {
-  updateZone(true);
+  updateZone();
   statisticsStep_ = -1;
   if (fileEvery_ > 0 && update->ntimestep % fileEvery_ == 0) writeRow();
 }
 
-void FixSprayCoating::updateZone(bool count)
+void FixSprayCoating::updateZone()
 {
   double **state = coatingArray();
   double **x = atom->x;
@@ -263,11 +266,9 @@ void FixSprayCoating::updateZone(bool count)
     state[i][IN_ZONE] = inside ? 1.0 : 0.0;
     if (!inside) continue;
     inZoneLocal_++;
-    if (!count) continue;
     state[i][TIME_IN_ZONE] += dt;
     if (model_ == RESIDENCE) state[i][COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
   }
-  if (!count) return;
   if (model_ == FLUX) depositFlux(cone);
   else if (model_ == SHADOW) depositShadow(cone);
 }
@@ -377,6 +378,7 @@ void FixSprayCoating::computeStatistics()
   statistics_[IN_ZONE_NOW] = sumsAll[4];
   statistics_[DEPOSITED] = sumsAll[3];
   statistics_[SPRAYED] = sprayedMass_;
+  statistics_[OVERSPRAY] = oversprayMass_;
   statisticsStep_ = update->ntimestep;
 }
 
@@ -390,10 +392,10 @@ void FixSprayCoating::writeRow()
 {
   computeStatistics();  // collective: every rank takes part
   if (!file_) return;
-  fprintf(file_, BIGINT_FORMAT ",%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.0f,%.0f,%.12g,%.12g\n",
+  fprintf(file_, BIGINT_FORMAT ",%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.0f,%.0f,%.12g,%.12g,%.12g\n",
           update->ntimestep, now(), statistics_[MEAN], statistics_[STD], statistics_[CV],
           statistics_[UNCOATED], statistics_[CIRCULATION], statistics_[ENTRIES],
-          statistics_[IN_ZONE_NOW], statistics_[DEPOSITED], statistics_[SPRAYED]);
+          statistics_[IN_ZONE_NOW], statistics_[DEPOSITED], statistics_[SPRAYED], statistics_[OVERSPRAY]);
   fflush(file_);  // whole rows only: a run that stops leaves a valid CSV
 }
 
@@ -421,4 +423,5 @@ void FixSprayCoating::restart(char *buf)
   sprayedMass_ = state[3];
   oversprayMass_ = state[4];
   tallyLocal_ = rfb::CirculationTally();
+  restoredFromRestart_ = true;
 }

@@ -35,14 +35,14 @@ class FixSprayCoating : public Fix {
   enum Column { COATING = 0, PASSES, TIME_IN_ZONE, LAST_EXIT, IN_ZONE, NCOLUMNS };
   enum Model { RESIDENCE, FLUX, SHADOW };
   enum Output { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED,
-                SPRAYED, NOUTPUT };
+                SPRAYED, OVERSPRAY, NOUTPUT };
 
  private:
   void parse(int narg, char **arg);
   void openFile();
   rfb::SprayCone currentCone() const;
   double now() const;
-  void updateZone(bool count);
+  void updateZone();
   void depositFlux(const rfb::SprayCone &cone);
   void depositShadow(const rfb::SprayCone &cone);
   void computeStatistics();
@@ -61,6 +61,8 @@ class FixSprayCoating : public Fix {
   std::string fileName_;
   FILE *file_;
   int fileEvery_;
+  bool fileOpened_;
+  bool restoredFromRestart_;  // restart() ran: the CSV is appended to
 
   // Global running totals (identical on all ranks after each step's reduction, in restarts).
   double sprayedMass_;        // kg sprayed since the start (flux, shadow)

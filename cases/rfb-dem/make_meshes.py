@@ -5,8 +5,9 @@ cylinder.stl  the vessel wall r = R, y in [-depth/2, depth/2] (atom type 2)
 covers.stl    the front and back covers, discs at y = +-depth/2 (atom type 3); not written
               with --periodic (a periodic slice has no covers)
 
-The cylinder is a polygon of --ntheta sides (default 360: its inscribed radius is
-R cos(pi/360) = R - 2.3 um, 0.1 % of a particle diameter). Triangles are kept near-equilateral-sized: about
+The cylinder is a polygon of --ntheta sides (default 240: its inscribed radius is
+R cos(pi/240) = R - 5 um, 0.25 % of a particle diameter; facets 1.6 mm wide). The mesh cost
+per step grows with the triangle count, so keep it modest. Triangles are kept near-equilateral-sized: about
 2 pi R / ntheta wide and at most --dy tall; disc rings use the same angular division at the rim
 and coarser ones near the axis.
 """
@@ -104,8 +105,8 @@ def main():
     ap.add_argument("--dir", required=True, help="output folder")
     ap.add_argument("--depth", type=float, default=p["depth0"], help="depth along y, m")
     ap.add_argument("--periodic", action="store_true", help="periodic slice: cylinder only")
-    ap.add_argument("--ntheta", type=int, default=360, help="sides of the cylinder polygon")
-    ap.add_argument("--dy", type=float, default=0.002, help="largest triangle height along y, m")
+    ap.add_argument("--ntheta", type=int, default=240, help="sides of the cylinder polygon")
+    ap.add_argument("--dy", type=float, default=0.004, help="largest triangle height along y, m")
     args = ap.parse_args()
     R = p["R"]
     os.makedirs(args.dir, exist_ok=True)

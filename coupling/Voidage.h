@@ -1,0 +1,42 @@
+// Voidage: the gas volume fraction of each cell from the particles in it.
+//
+// centre  (the paper's): a particle's whole volume goes to the cell that holds its centre.
+// divided (smooth): the sphere is cut into 3 equal-volume shells x 8 octants; each of the 24
+//         equal parts goes to the cell that holds its centroid. Exact first moment, and the
+//         parts sum to the sphere's volume by construction.
+// Either way sum over cells of (1 - eps) dV + volume outside the mesh = sum of particle volumes
+// to round-off; a lower bound on eps, when it bites, is counted, never silent.
+#pragma once
+
+#include <vector>
+
+#include "StructuredGrid.h"
+
+namespace rfb {
+
+enum class VoidageMethod { Centre, Divided };
+
+struct SolidVolumeTally {
+    std::vector<double> solidVolume;  // per cell, m3
+    double outsideVolume = 0.0;       // particle volume that fell outside the mesh, m3
+    long outsideParts = 0;            // particles (centre) or parts (divided) outside
+};
+
+// Adds the particles' volume into `tally` (sized to grid.cellCount() on first use).
+void depositSolidVolume(const StructuredGrid& grid, VoidageMethod method,
+                        const std::vector<Vector3>& centres, const std::vector<double>& radii,
+                        SolidVolumeTally& tally);
+
+// Offsets of the 24 part centroids of a unit sphere (radius 1); each part is 1/24 of it.
+const std::vector<Vector3>& dividedSphereCentroids();
+
+struct VoidageField {
+    std::vector<double> voidage;
+    long boundedCells = 0;  // cells where the lower bound replaced a smaller value
+};
+
+// eps = 1 - solid / dV per cell, then max(eps, minimumVoidage) (0 disables the bound).
+VoidageField voidageFromSolid(const StructuredGrid& grid, const std::vector<double>& solidVolume,
+                              double minimumVoidage);
+
+}  // namespace rfb

@@ -1,0 +1,65 @@
+// Drag laws against values computed by hand from the published formulas
+// (paper eqs. 5, 6, 13, 14; Di Felice 1994; Beetstra et al. 2007), paper gas and particles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "DragLaws.h"
+
+namespace {
+struct Case {
+    double voidage, slip, reynolds, ergun, wenYu, diFelice, beetstra;
+};
+// eps, |u - V| (m/s), Re, K (kg/s) for Ergun (eq. 13 with 5), Wen-Yu (eq. 14), Di Felice, Beetstra
+const Case cases[] = {
+    {0.45, 0.5, 30.125, 1.2586732789e-05, 1.59945657596e-05, 4.95517527327e-06, 6.04064620961e-06},
+    {0.7, 2.0, 187.4444444, 1.43498121582e-05, 8.06314268922e-06, 5.62029687261e-06, 6.93390147668e-06},
+    {0.9, 1.0, 120.5, 5.25634993059e-06, 2.50897563734e-06, 2.43398697813e-06, 2.9375194917e-06},
+    {0.99, 5.0, 662.75, 2.23346851455e-05, 4.93195081667e-06, 6.39989760034e-06, 7.74564770401e-06},
+};
+rfb::DragInput input(const Case& c) { return {c.voidage, c.slip, 2e-3, 1.205, 1.8e-5}; }
+}  // namespace
+
+TEST(DragLaws, paper_and_literature_laws_match_hand_values)
+{
+    for (const Case& c : cases) {
+        const rfb::DragInput in = input(c);
+        EXPECT_NEAR(rfb::particleReynolds(in), c.reynolds, 1e-6 * c.reynolds);
+        EXPECT_NEAR(rfb::dragErgun(in), c.ergun, 1e-9 * c.ergun) << "eps " << c.voidage;
+        EXPECT_NEAR(rfb::dragWenYu(in), c.wenYu, 1e-9 * c.wenYu) << "eps " << c.voidage;
+        EXPECT_NEAR(rfb::dragDiFelice(in), c.diFelice, 1e-9 * c.diFelice) << "eps " << c.voidage;
+        EXPECT_NEAR(rfb::dragBeetstra(in), c.beetstra, 1e-9 * c.beetstra) << "eps " << c.voidage;
+    }
+}
+
+TEST(DragLaws, paper_switch_is_ergun_up_to_0_8_and_wen_yu_above)
+{
+    rfb::DragInput in{0.8, 1.0, 2e-3, 1.205, 1.8e-5};
+    EXPECT_EQ(rfb::dragErgunWenYu(in), rfb::dragErgun(in));
+    in.voidage = 0.800001;
+    EXPECT_EQ(rfb::dragErgunWenYu(in), rfb::dragWenYu(in));
+}
+
+TEST(DragLaws, wen_yu_coefficient_is_constant_above_re_1000)
+{
+    EXPECT_DOUBLE_EQ(rfb::wenYuDragCoefficient(2000.0), 0.44);
+    EXPECT_NEAR(rfb::wenYuDragCoefficient(1.0), 24 * 1.15, 1e-12);
+}
+
+TEST(DragLaws, zero_slip_limits_are_finite_and_continuous)
+{
+    for (double eps : {0.5, 0.9}) {
+        rfb::DragInput still{eps, 0.0, 2e-3, 1.205, 1.8e-5}, creeping = still;
+        creeping.slipSpeed = 1e-9;
+        EXPECT_NEAR(rfb::dragWenYu(still), rfb::dragWenYu(creeping), 1e-4 * rfb::dragWenYu(still));
+        EXPECT_NEAR(rfb::dragDiFelice(still), rfb::dragDiFelice(creeping), 1e-3 * rfb::dragDiFelice(still));
+        EXPECT_NEAR(rfb::dragBeetstra(still), rfb::dragBeetstra(creeping), 1e-3 * rfb::dragBeetstra(still));
+        EXPECT_TRUE(std::isfinite(rfb::dragErgun(still)));
+    }
+}
+
+TEST(DragLaws, single_sphere_limit_of_beetstra_is_stokes)
+{
+    rfb::DragInput in{1.0, 1e-6, 2e-3, 1.205, 1.8e-5};
+    EXPECT_NEAR(rfb::dragBeetstra(in), 3 * M_PI * 1.8e-5 * 2e-3, 1e-4 * 3 * M_PI * 1.8e-5 * 2e-3);
+}
