@@ -324,13 +324,16 @@ void FixSprayCoating::depositShadow(const rfb::SprayCone &cone)
     MPI_Allreduce(local.data(), global.data(), nrays, MPI_DOUBLE_INT, MPI_MINLOC, world);
   else
     global = local;
+  // Count first, multiply once: a million small additions per step would cost round-off.
+  std::vector<int> raysPerParticle(centres.size(), 0);
+  long missed = 0;
   for (int r = 0; r < nrays; r++) {
-    if (global[r].distance == none) {
-      oversprayMass_ += massPerRay;
-      continue;
-    }
-    if (global[r].rank == comm->me) state[owner[hits[r].particle]][COATING] += massPerRay;
+    if (global[r].distance == none) missed++;
+    else if (global[r].rank == comm->me) raysPerParticle[hits[r].particle]++;
   }
+  oversprayMass_ += missed * massPerRay;
+  for (size_t p = 0; p < centres.size(); p++)
+    if (raysPerParticle[p]) state[owner[p]][COATING] += raysPerParticle[p] * massPerRay;
 }
 
 void FixSprayCoating::computeStatistics()

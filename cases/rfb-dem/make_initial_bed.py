@@ -77,39 +77,42 @@ def ring_sites(N, R, d, a, clearance, ys):
 
 
 def min_distance(points, cutoff, period_y=None):
-    """Smallest centre distance below cutoff (cell list); inf when none is below it."""
-    p = points.copy()
-    best = math.inf
+    """Smallest centre distance, exact for pairs closer than cutoff (cell list, vectorised);
+    inf when no pair is closer. With period_y, images across y are included."""
+    p = points
+    if period_y is not None:
+        # append the images of the points near either end, shifted by one period
+        lo = p[:, 1] < p[:, 1].min() + cutoff
+        hi = p[:, 1] > p[:, 1].max() - cutoff
+        p = np.vstack([p, p[lo] + [0.0, period_y, 0.0], p[hi] - [0.0, period_y, 0.0]])
     cells = np.floor(p / cutoff).astype(np.int64)
-    table = {}
-    for i, c in enumerate(map(tuple, cells)):
-        table.setdefault(c, []).append(i)
-    ny = None
-    if period_y is not None:
-        ny = max(1, int(math.floor(period_y / cutoff)))
-    for c, members in table.items():
-        mi = np.array(members)
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                for dz in (-1, 0, 1):
-                    nb = table.get((c[0] + dx, c[1] + dy, c[2] + dz))
-                    if not nb:
-                        continue
-                    nj = np.array(nb)
-                    diff = p[mi][:, None, :] - p[nj][None, :, :]
-                    dist = np.sqrt((diff ** 2).sum(axis=2))
-                    dist[mi[:, None] == nj[None, :]] = math.inf
-                    best = min(best, dist.min())
-    if period_y is not None:
-        # images across the periodic boundary: shift the whole set by one period and compare
-        # the bands near the two ends
-        lo = p[p[:, 1] < p[:, 1].min() + cutoff]
-        hi = p[p[:, 1] > p[:, 1].max() - cutoff].copy()
-        hi[:, 1] -= period_y
-        if len(lo) and len(hi):
-            for chunk in np.array_split(lo, max(1, len(lo) // 500)):
-                diff = chunk[:, None, :] - hi[None, :, :]
-                best = min(best, np.sqrt((diff ** 2).sum(axis=2)).min())
+    cells -= cells.min(axis=0)
+    dims = cells.max(axis=0) + 3
+    key = (cells[:, 0] + 1) * dims[1] * dims[2] + (cells[:, 1] + 1) * dims[2] + (cells[:, 2] + 1)
+    order = np.argsort(key, kind="stable")
+    skey = key[order]
+    uniq, start, count = np.unique(skey, return_index=True, return_counts=True)
+    K = int(count.max())
+    table = np.full((len(uniq), K), -1, dtype=np.int64)
+    slot = np.arange(len(skey)) - np.repeat(start, count)
+    table[np.repeat(np.arange(len(uniq)), count), slot] = order
+    best = np.inf
+    n = len(points)  # distances are needed from the original points only
+    for dx in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for dz in (-1, 0, 1):
+                nk = key[:n] + dx * dims[1] * dims[2] + dy * dims[2] + dz
+                pos = np.searchsorted(uniq, nk)
+                pos = np.clip(pos, 0, len(uniq) - 1)
+                found = uniq[pos] == nk
+                cand = table[pos[found]]                      # (m, K)
+                src = np.nonzero(found)[0]
+                valid = (cand >= 0) & (cand != src[:, None])
+                diff = p[src][:, None, :] - p[np.where(valid, cand, 0)]
+                dist = np.sqrt((diff ** 2).sum(axis=2))
+                dist[~valid] = np.inf
+                if dist.size:
+                    best = min(best, float(dist.min()))
     return best
 
 

@@ -6,10 +6,11 @@ covers.stl    the front and back covers, discs at y = +-depth/2 (atom type 3); n
               with --periodic (a periodic slice has no covers)
 
 The cylinder is a polygon of --ntheta sides (default 240: its inscribed radius is
-R cos(pi/240) = R - 5 um, 0.25 % of a particle diameter; facets 1.6 mm wide). The mesh cost
-per step grows with the triangle count, so keep it modest. Triangles are kept near-equilateral-sized: about
-2 pi R / ntheta wide and at most --dy tall; disc rings use the same angular division at the rim
-and coarser ones near the axis.
+R cos(pi/240) = R - 5 um, 0.25 % of a particle diameter; facets 1.6 mm wide), by default one
+row of triangles across the depth; the covers are fans of --ntheta triangles from the axis.
+LIGGGHTS 3.8's per-step mesh cost grows with the triangle count (measured on the full bed,
+10 G: 8900 triangles 0.45 us, 960 triangles 0.23 us per particle-step), while the contact with
+a triangle is exact whatever its aspect ratio, so the default mesh is coarse along y and r.
 """
 import argparse
 import math
@@ -106,16 +107,20 @@ def main():
     ap.add_argument("--depth", type=float, default=p["depth0"], help="depth along y, m")
     ap.add_argument("--periodic", action="store_true", help="periodic slice: cylinder only")
     ap.add_argument("--ntheta", type=int, default=240, help="sides of the cylinder polygon")
-    ap.add_argument("--dy", type=float, default=0.004, help="largest triangle height along y, m")
+    ap.add_argument("--dy", type=float, default=0.0,
+                    help="largest triangle height along y, m (default: one row across the depth)")
+    ap.add_argument("--dr", type=float, default=0.0,
+                    help="cover ring spacing, m (default: one fan from the axis to the rim)")
     args = ap.parse_args()
     R = p["R"]
     os.makedirs(args.dir, exist_ok=True)
     h = 0.5 * args.depth
-    cyl = cylinder(R, -h, h, args.ntheta, args.dy)
+    cyl = cylinder(R, -h, h, args.ntheta, args.dy if args.dy > 0 else args.depth)
     write_stl(os.path.join(args.dir, "cylinder.stl"), "cylinder", cyl)
     msg = "make_meshes: cylinder.stl %d triangles" % len(cyl)
     if not args.periodic:
-        cov = disc(R, -h, args.ntheta, args.dy) + disc(R, h, args.ntheta, args.dy)
+        dr = args.dr if args.dr > 0 else 2 * R
+        cov = disc(R, -h, args.ntheta, dr) + disc(R, h, args.ntheta, dr)
         write_stl(os.path.join(args.dir, "covers.stl"), "covers", cov)
         msg += ", covers.stl %d triangles" % len(cov)
     print(msg + " -> " + args.dir)

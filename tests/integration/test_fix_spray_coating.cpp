@@ -14,7 +14,7 @@ using rfbtest::LiggghtsSession;
 namespace {
 const char* paperCone = "cone apex 0 0 0 axis 0 0 1 height 0.048 halfangle 30";
 enum { COATING = 0, PASSES, TIME_IN_ZONE, LAST_EXIT, IN_ZONE };
-enum { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED, SPRAYED };
+enum { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED, SPRAYED, OVERSPRAY };
 }  // namespace
 
 TEST(FixSprayCoating, straight_path_count_equals_analytic_chord_count)
@@ -113,8 +113,12 @@ TEST(FixSprayCoating, shadow_model_leaves_hidden_particle_dry)
     // Ray-weighted areas: the particle at 1 cm intercepts ~9x the rays of the one at 3 cm.
     const double ratio = session.fixPerAtom("spray", 1, COATING) / session.fixPerAtom("spray", 3, COATING);
     EXPECT_GT(ratio, 7.0);
+    // Rays that meet nobody are overspray: deposited + overspray = sprayed, to round-off.
     const double sprayed = 1e-4 * 100 * rfbtest::timeStep;
-    EXPECT_LE(session.fixVector("spray", DEPOSITED), sprayed * (1 + 1e-12));
+    EXPECT_NEAR(session.fixVector("spray", SPRAYED), sprayed, 1e-12 * sprayed);
+    EXPECT_GT(session.fixVector("spray", OVERSPRAY), 0.5 * sprayed);
+    EXPECT_NEAR(session.fixVector("spray", DEPOSITED) + session.fixVector("spray", OVERSPRAY), sprayed,
+                1e-12 * sprayed);
 }
 
 TEST(FixSprayCoating, file_writes_csv_time_series)
