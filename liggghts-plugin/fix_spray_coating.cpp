@@ -81,6 +81,7 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
       statisticsStep_(-1), inZoneLocal_(0)
 {
+  clock_ = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   if (!atom->radius_flag)
     error->all(FLERR, "Fix spray/coating requires atom_style sphere or granular");
   parse(narg, arg);
@@ -230,7 +231,9 @@ void FixSprayCoating::setup(int)
   statisticsStep_ = -1;
 }
 
-double FixSprayCoating::now() const { return update->atime + (update->ntimestep - update->atimestep) * update->dt; }
+// Our own clock: LIGGGHTS 3.8 does not keep the simulation time in restart files, and the
+// exit times stored per particle must stay comparable across a restart.
+double FixSprayCoating::now() const { return clock_; }
 
 rfb::SprayCone FixSprayCoating::currentCone() const
 {
@@ -239,6 +242,7 @@ rfb::SprayCone FixSprayCoating::currentCone() const
 
 void FixSprayCoating::end_of_step()
 {
+  clock_ += update->dt;
   updateZone();
   statisticsStep_ = -1;
   if (fileEvery_ > 0 && update->ntimestep % fileEvery_ == 0) writeRow();
@@ -407,19 +411,20 @@ void FixSprayCoating::write_restart(FILE *fp)
   double local[3] = {tallyLocal_.intervals, tallyLocal_.totalTime, tallyLocal_.entries};
   double sums[3];
   MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);
-  double state[5] = {sums[0] + tallyRestart_.intervals, sums[1] + tallyRestart_.totalTime,
-                     sums[2] + tallyRestart_.entries, sprayedMass_, oversprayMass_};
+  double state[6] = {sums[0] + tallyRestart_.intervals, sums[1] + tallyRestart_.totalTime,
+                     sums[2] + tallyRestart_.entries, sprayedMass_, oversprayMass_, clock_};
   if (comm->me == 0) {
     int size = sizeof(state);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(state, sizeof(double), 5, fp);
+    fwrite(state, sizeof(double), 6, fp);
   }
 }
 
 void FixSprayCoating::restart(char *buf)
 {
-  double state[5];
+  double state[6];
   memcpy(state, buf, sizeof(state));
+  clock_ = state[5];
   tallyRestart_.intervals = state[0];
   tallyRestart_.totalTime = state[1];
   tallyRestart_.entries = state[2];

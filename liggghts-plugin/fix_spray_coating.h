@@ -70,6 +70,7 @@ class FixSprayCoating : public Fix {
   rfb::CirculationTally tallyLocal_;  // this rank's part since the last restart
   rfb::CirculationTally tallyRestart_; // totals read from a restart file (rank 0)
 
+  double clock_;              // simulated time, s (kept in restarts)
   bigint statisticsStep_;
   double statistics_[NOUTPUT];
   int inZoneLocal_;

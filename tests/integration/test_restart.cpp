@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "liggghts_session.h"
@@ -82,4 +84,33 @@ TEST(Restart, restarted_run_continues_bit_identically)
     ASSERT_EQ(straight.values.size(), restarted.values.size());
     for (size_t i = 0; i < straight.values.size(); ++i)
         EXPECT_EQ(straight.values[i], restarted.values[i]) << "value " << i;
+}
+
+TEST(Restart, coating_csv_continues_after_restart)
+{
+    const std::string file = rfbtest::temporaryPath("csv.restart"), csv = rfbtest::temporaryPath("series.csv");
+    const std::string spray = "fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.05 halfangle 30 "
+                              "file " + csv + " every 100";
+    {
+        LiggghtsSession session;
+        session.paperSetup(0.1);
+        session.addParticle(1, {0, 0, 0.01}, {0, 0, 0});
+        session.commands({"fix integrate all nve/sphere", spray, "run 300", "write_restart " + file});
+    }
+    {
+        LiggghtsSession session;
+        session.commands({"atom_modify map array", "read_restart " + file, "newton off",
+                          "communicate single vel yes"});
+        session.paperContactLaw();
+        session.commands({"fix integrate all nve/sphere", spray, "run 200"});
+    }
+    std::ifstream in(csv);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::remove(file.c_str());
+    std::remove(csv.c_str());
+    ASSERT_EQ(lines.size(), 1u + 3u + 2u) << "one header, rows of both runs";
+    EXPECT_EQ(lines[0].rfind("step,", 0), 0u);
+    EXPECT_EQ(lines[4].rfind("400,", 0), 0u);
+    EXPECT_EQ(lines[5].rfind("500,0.0075,500,", 0), 0u) << lines[5];  // C_m kept across the restart
 }
