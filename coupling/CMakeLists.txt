@@ -6,6 +6,10 @@ add_library(rfbCoupling STATIC
   CoatingStatistics.cpp
   DragLaws.cpp
   StructuredGrid.cpp
-  Voidage.cpp)
+  Voidage.cpp
+  MinimumFluidization.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(rfbCoupling PRIVATE -Wall -Wextra)
+
+add_executable(rfb-umf tools/rfb_umf.cpp)
+target_link_libraries(rfb-umf PRIVATE rfbCoupling)

@@ -7,7 +7,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
 
 PACKAGES="build-essential cmake libgtest-dev openmpi-bin libopenmpi-dev liggghts libliggghts-dev \
-python3 python3-numpy python3-matplotlib"
+python3 python3-numpy python3-matplotlib openfoam libopenfoam dpkg-dev bzip2 xz-utils patch"
 
 missing=""
 for p in $PACKAGES; do

@@ -16,6 +16,7 @@ Description
 
 #include "fvCFD.H"
 #include "foamVersion.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -29,7 +30,7 @@ void checkHeadersMatchLibrary()
 
     Info<< "api headers " << OPENFOAM << " library " << foamVersion::api
         << " patch " << foamVersion::patch.c_str()
-        << " version " << foamVersion::version.c_str() << nl
+        << " version \"" << foamVersion::version.c_str() << "\"" << nl
         << "labelBytes headers " << sizeof(label)
         << " library " << libraryLabelBytes << nl
         << "scalarBytes headers " << sizeof(scalar)

@@ -63,3 +63,15 @@ TEST(DragLaws, single_sphere_limit_of_beetstra_is_stokes)
     rfb::DragInput in{1.0, 1e-6, 2e-3, 1.205, 1.8e-5};
     EXPECT_NEAR(rfb::dragBeetstra(in), 3 * M_PI * 1.8e-5 * 2e-3, 1e-4 * 3 * M_PI * 1.8e-5 * 2e-3);
 }
+
+#include "MinimumFluidization.h"
+
+TEST(MinimumFluidization, wen_yu_for_the_paper_particles)
+{
+    // Hand values: Ar = d^3 rho_f (rho_p - rho_f) a / mu^2; Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7.
+    rfb::FluidizationInput in{2e-3, 1373.0, 1.205, 1.8e-5, 9.81};
+    EXPECT_NEAR(rfb::archimedesNumber(in), 400396.476, 1e-3);
+    EXPECT_NEAR(rfb::minimumFluidizationVelocity(in), 0.735544136, 1e-8);
+    in.acceleration = 10 * 9.81;  // 10 G at the distributor
+    EXPECT_NEAR(rfb::minimumFluidizationVelocity(in), 2.777548295, 1e-8);
+}
