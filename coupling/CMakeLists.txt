@@ -7,8 +7,11 @@ add_library(rfbCoupling STATIC
   DragLaws.cpp
   StructuredGrid.cpp
   Voidage.cpp
-  MinimumFluidization.cpp)
+  MinimumFluidization.cpp
+  ParticleRouter.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# MPI is not an engine: the router moves particle records between ranks.
+target_link_libraries(rfbCoupling PUBLIC MPI::MPI_CXX)
 target_compile_options(rfbCoupling PRIVATE -Wall -Wextra)
 
 add_executable(rfb-umf tools/rfb_umf.cpp)

@@ -37,6 +37,9 @@ if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$stamp_text" ] &&
   exit 0
 fi
 rm -f "$stamp"
+# Private apt state (it names the mirror) and a half-built tree never outlive the script.
+trap 'rm -rf "$dest/apt" "$dest/openfoam.tmp"' EXIT
+trap 'exit 130' INT TERM
 
 need() {  # need PROGRAM DEBIAN_PACKAGE
   command -v "$1" >/dev/null 2>&1 || die "'$1' not found: apt-get install $2 (or run scripts/setup.sh)"
@@ -115,7 +118,6 @@ fetch_source_package() {
   say "downloading source package openfoam=$source_version"
   (cd "$download" && apt-get "$@" source --download-only "openfoam=$source_version") ||
     die "apt-get source openfoam=$source_version failed (version gone from the archive, or no network)"
-  rm -rf "$apt_dir"
 }
 
 if downloads_complete; then

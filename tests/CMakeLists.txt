@@ -11,3 +11,13 @@ gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 if(RFB_WITH_LIGGGHTS)
   add_subdirectory(integration)
 endif()
+
+# Rank-crossing kernels: the same test on 1 and 2 ranks.
+add_executable(rfbMpiUnitTests unit/test_particle_router.cpp)
+target_link_libraries(rfbMpiUnitTests PRIVATE rfbCoupling GTest::gtest)
+find_program(MPIRUN_EXECUTABLE NAMES mpirun REQUIRED)
+foreach(np 1 2)
+  add_test(NAME particle_router_and_voidage_np${np}
+    COMMAND ${MPIRUN_EXECUTABLE} --allow-run-as-root -np ${np} $<TARGET_FILE:rfbMpiUnitTests>)
+  set_tests_properties(particle_router_and_voidage_np${np} PROPERTIES LABELS unit PROCESSORS ${np})
+endforeach()
