@@ -41,7 +41,7 @@ if(RFB_WITH_LIGGGHTS)
     message(FATAL_ERROR "/usr/bin/liggghts not found (the stock binary the tests compare against): "
                         "apt-get install liggghts")
   endif()
-  execute_process(COMMAND dpkg-query -W -f=${Version} libliggghts-dev
+  execute_process(COMMAND dpkg-query -W "-f=\${Version}" libliggghts-dev
                   OUTPUT_VARIABLE LIGGGHTS_PACKAGE_VERSION ERROR_QUIET)
   if(LIGGGHTS_PACKAGE_VERSION AND NOT LIGGGHTS_PACKAGE_VERSION MATCHES "^3\\.8\\.")
     message(FATAL_ERROR "libliggghts-dev ${LIGGGHTS_PACKAGE_VERSION} installed; this build is made "

@@ -153,9 +153,10 @@ patch_level=$(sed -n 's/^patch=//p' "$scratch/META-INFO/api-info")
 # Debian's patches: apply them, but only if they stay inside what was extracted (the
 # headers must be those the libraries were compiled from).
 mkdir -p "$scratch/debian-patches"
-tar -xJf "$download/$debian_tar" --no-same-owner -C "$scratch/debian-patches" debian/patches 2>/dev/null || true
 series="$scratch/debian-patches/debian/patches/series"
-if [ -f "$series" ]; then
+if tar -tJf "$download/$debian_tar" | grep -q '^debian/patches/series$'; then
+  tar -xJf "$download/$debian_tar" --no-same-owner -C "$scratch/debian-patches" debian/patches ||
+    die "extracting debian/patches of $debian_tar failed"
   for p in $(grep -v '^[ \t]*#' "$series"); do
     for f in $(sed -n 's|^+++ [^/]*/\([^ \t]*\).*|\1|p' "$scratch/debian-patches/debian/patches/$p"); do
       [ -e "$scratch/$f" ] || die "Debian patch $p changes $f, which this script does not extract"
@@ -172,6 +173,7 @@ ln_include() {
   [ -d "$1" ] || die "lnInclude folder $1 does not exist"
   [ -d "$1/lnInclude" ] && return 0
   mkdir "$1/lnInclude"
+  count=$((count + 1))
   (cd "$1/lnInclude" &&
    find .. \( -name lnInclude -o -name Make -o -name config -o -name noLink \) -prune -o \
      \( -name '*.[CHch]' -o -name '*.cc' -o -name '*.hh' -o -name '*.[ch]xx' -o -name '*.[ch]pp' \
@@ -184,18 +186,20 @@ count=0
 # Folders built as libraries (wmake makes their lnInclude) ...
 for files in $(cd "$scratch" && find src applications/solvers -path '*/Make/files' -type f | LC_ALL=C sort); do
   if grep -q '^[ \t]*LIB[ \t]*=' "$scratch/$files"; then
-    ln_include "$scratch/${files%/Make/files}"; count=$((count + 1))
+    ln_include "$scratch/${files%/Make/files}"
   fi
 done
 # ... and the header-only folders that an Allwmake links by hand.
 for allwmake in $(cd "$scratch" && find src applications/solvers -name 'Allwmake*' -type f | LC_ALL=C sort); do
   for folder in $(sed -n 's/^[ \t]*wmakeLnInclude[ \t]\+\(-u[ \t]\+\)\{0,1\}\([^ \t;]*\).*/\2/p' \
                   "$scratch/$allwmake" | sed 's/"//g; s/\${WM_OSTYPE:-POSIX}/POSIX/'); do
-    ln_include "$scratch/${allwmake%/*}/$folder"; count=$((count + 1))
+    ln_include "$scratch/${allwmake%/*}/$folder"
   done
 done
-[ -d "$scratch/src/OSspecific/POSIX/lnInclude" ] && [ -f "$scratch/src/OpenFOAM/lnInclude/fvCFD.H" -o \
-  -f "$scratch/src/finiteVolume/lnInclude/fvCFD.H" ] || die "lnInclude folders incomplete"
+for header in OpenFOAM/lnInclude/argList.H OSspecific/POSIX/lnInclude/POSIX.H \
+              finiteVolume/lnInclude/fvCFD.H TurbulenceModels/phaseIncompressible/lnInclude/PhaseIncompressibleTurbulenceModel.H; do
+  [ -e "$scratch/src/$header" ] || die "lnInclude folders incomplete: no src/$header"
+done
 
 mv "$scratch" "$tree"
 echo "$stamp_text" > "$stamp"
