@@ -3,7 +3,8 @@ add_library(rfbLiggghtsStyles SHARED
   style_registry.cpp
   argument_parser.cpp
   fix_rotating_frame.cpp
-  fix_spray_coating.cpp)
+  fix_spray_coating.cpp
+  fix_cfd_force.cpp)
 target_include_directories(rfbLiggghtsStyles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rfbLiggghtsStyles PUBLIC LIGGGHTS::liggghts rfbCoupling)
 # LIGGGHTS headers are C++98-era; keep their warnings out of ours.

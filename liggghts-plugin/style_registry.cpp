@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fix_cfd_force.h"
 #include "fix_rotating_frame.h"
 #include "fix_spray_coating.h"
 #include "lammps.h"
@@ -51,7 +52,7 @@ std::vector<LAMMPS*>& trackedInstances()
     return instances;
 }
 
-const char* const names[] = {"rotating/frame", "spray/coating", nullptr};
+const char* const names[] = {"rotating/frame", "spray/coating", "cfd/force", nullptr};
 
 }  // namespace
 
@@ -63,12 +64,13 @@ void registerStyles(LAMMPS* lmp)
     if (!map) return;
     (*map)["rotating/frame"] = &createFix<LAMMPS_NS::FixRotatingFrame>;
     (*map)["spray/coating"] = &createFix<LAMMPS_NS::FixSprayCoating>;
+    (*map)["cfd/force"] = &createFix<LAMMPS_NS::FixCfdForce>;
 }
 
 bool stylesRegistered(LAMMPS* lmp)
 {
     FixMap* map = fixMap(lmp);
-    return map && map->count("rotating/frame") && map->count("spray/coating");
+    return map && map->count("rotating/frame") && map->count("spray/coating") && map->count("cfd/force");
 }
 
 void trackInstance(LAMMPS* lmp)

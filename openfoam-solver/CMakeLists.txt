@@ -1,5 +1,5 @@
 # OpenFOAM side: applications built against Debian's libopenfoam (cmake/OpenFOAM.cmake).
-# add_subdirectory(cfdDemFoam)   # the voidage-averaged solver, next
+add_subdirectory(cfdDemFoam)
 
 # Probe: headers in the build tree match the installed libraries, and a mesh can be read.
 rfb_add_openfoam_application(ofVersionCheck
@@ -14,3 +14,18 @@ add_test(NAME openfoam_probe_reads_blockmesh_case_and_matches_library
           --api ${RFB_OPENFOAM_API} --cells 24 --volume 0.024)
 set_tests_properties(openfoam_probe_reads_blockmesh_case_and_matches_library PROPERTIES
   LABELS integration)
+
+# Packed bed of frozen particles: pressure gradient against Ergun (2 %), solid volume and
+# exchanged drag conserved to round-off; both models, both voidage methods, 1 and 2 ranks.
+foreach(variant "A;centre;1" "B;divided;1" "A;divided;2")
+  list(GET variant 0 model)
+  list(GET variant 1 method)
+  list(GET variant 2 np)
+  add_test(NAME packed_bed_pressure_drop_matches_ergun_model${model}_${method}_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_bed_ergun.py
+            --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+            --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
+            --model ${model} --voidage-method ${method} --np ${np})
+  set_tests_properties(packed_bed_pressure_drop_matches_ergun_model${model}_${method}_np${np} PROPERTIES
+    LABELS integration PROCESSORS ${np})
+endforeach()

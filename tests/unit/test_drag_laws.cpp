@@ -75,3 +75,34 @@ TEST(MinimumFluidization, wen_yu_for_the_paper_particles)
     in.acceleration = 10 * 9.81;  // 10 G at the distributor
     EXPECT_NEAR(rfb::minimumFluidizationVelocity(in), 2.777548295, 1e-8);
 }
+
+#include "MomentumExchange.h"
+
+TEST(MomentumExchange, particle_forces_balance_the_gas_to_round_off)
+{
+    const rfb::DragLaw law = rfb::dragLawByName("ErgunWenYu");
+    ASSERT_NE(law, nullptr);
+    EXPECT_EQ(rfb::dragLawByName("Stokes"), nullptr);
+    rfb::MomentumExchange exchange(law, 1.205, 1.8e-5);
+    std::vector<rfb::ExchangeParticle> particles;
+    unsigned seed = 3;
+    auto uniform = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / 16777216.0; };
+    const int cells = 50;
+    for (int j = 0; j < 5000; ++j)
+        particles.push_back({int(uniform() * cells) % cells, {uniform() - 0.5, uniform(), -uniform()}, 2e-3});
+    std::vector<double> voidage(cells);
+    std::vector<rfb::Vector3> before(cells), after(cells);
+    for (int c = 0; c < cells; ++c) {
+        voidage[c] = 0.4 + 0.6 * c / cells;
+        before[c] = {0.0, 3.0 * uniform(), 0.2};
+        after[c] = before[c] + rfb::Vector3{0.01, -0.02, 0.03};
+    }
+    exchange.computeCoefficients(particles, voidage, before, cells);
+    const auto forces = exchange.particleForces(particles, after);
+    rfb::Vector3 onParticles;
+    for (const auto& f : forces) onParticles += f;
+    const rfb::Vector3 onGas = exchange.totalGasForce(after);
+    const double scale = rfb::norm(onParticles);
+    EXPECT_GT(scale, 0.0);
+    EXPECT_LT(rfb::norm(onParticles + onGas), 1e-12 * scale) << "particles " << onParticles.y << " gas " << onGas.y;
+}

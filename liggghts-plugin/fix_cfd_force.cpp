@@ -1,0 +1,81 @@
+/* fix cfd/force */
+
+#include "fix_cfd_force.h"
+
+#include <cstring>
+#include <vector>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "modify.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), property_(nullptr)
+{
+  if (narg != 3)
+    error->all(FLERR, "Illegal fix cfd/force command: it takes no keyword (usage: fix ID group cfd/force)");
+  propertyId_ = std::string(id) + "_force";
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+}
+
+void FixCfdForce::post_create()
+{
+  if (Fix *existing = modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", 3, 0, style, false)) {
+    property_ = static_cast<FixPropertyAtom *>(existing);
+    return;
+  }
+  std::vector<std::string> words = {propertyId_, "all", "property/atom", propertyId_, "vector",
+                                    "no", "no", "no", "0", "0", "0"};
+  std::vector<char *> fixarg;
+  for (auto &w : words) fixarg.push_back(&w[0]);
+  property_ = modify->add_fix_property_atom(static_cast<int>(fixarg.size()), fixarg.data(), style);
+}
+
+int FixCfdForce::setmask() { return POST_FORCE; }
+
+void FixCfdForce::init()
+{
+  property_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", 3, 0, style, false));
+  if (!property_) error->all(FLERR, ("Fix cfd/force: its per-particle store (fix " + propertyId_ + ") was deleted").c_str());
+}
+
+double **FixCfdForce::forces()
+{
+  array_atom = property_->array_atom;
+  return array_atom;
+}
+
+void FixCfdForce::setup(int vflag) { post_force(vflag); }
+
+void FixCfdForce::post_force(int)
+{
+  double **force = forces();
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      f[i][0] += force[i][0];
+      f[i][1] += force[i][1];
+      f[i][2] += force[i][2];
+    }
+}
+
+double FixCfdForce::compute_vector(int n)
+{
+  double **force = forces();
+  double local = 0.0, total = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) local += force[i][n];
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  return total;
+}

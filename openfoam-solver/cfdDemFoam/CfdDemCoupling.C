@@ -1,0 +1,487 @@
+#include "CfdDemCoupling.H"
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "LiggghtsHost.H"
+#include "MomentumExchange.h"
+#include "ParticleRouter.h"
+#include "StructuredGrid.h"
+#include "Voidage.h"
+
+namespace
+{
+
+double secondsSince(const std::chrono::steady_clock::time_point& start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Sorted distinct values of `values` gathered over all ranks, merged within `tolerance`.
+std::vector<double> distinctValues(std::vector<double> values, double tolerance)
+{
+    using namespace Foam;
+    List<scalarList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = scalarList(values.begin(), values.end());
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    values.clear();
+    for (const scalarList& part : all) values.insert(values.end(), part.begin(), part.end());
+    std::sort(values.begin(), values.end());
+    std::vector<double> distinct;
+    for (const double v : values)
+    {
+        if (distinct.empty() || v - distinct.back() > tolerance) distinct.push_back(v);
+    }
+    return distinct;
+}
+
+rfb::Vector3 toRfb(const Foam::vector& v) { return rfb::Vector3(v.x(), v.y(), v.z()); }
+
+} // namespace
+
+namespace Foam
+{
+
+CfdDemCoupling::CfdDemCoupling
+(
+    const fvMesh& mesh,
+    const IOdictionary& dict,
+    scalar fluidDensity,
+    scalar viscosity,
+    bool modelA
+)
+:
+    mesh_(mesh),
+    rho_(fluidDensity),
+    modelA_(modelA),
+    voidageMethod_(dict.lookupOrDefault<word>("voidageMethod", "centre")),
+    minVoidage_(dict.lookupOrDefault<scalar>("minVoidage", 0.0)),
+    demStepsPerCfdStep_(0),
+    demTimeStep_(-1),
+    globalParticles_(0),
+    outsideParticles_(0),
+    boundedCells_(0),
+    lastImbalance_(0),
+    particleVolume_(0),
+    outsideVolume_(0),
+    volumeError_(0),
+    demSeconds_(0),
+    couplingSeconds_(0)
+{
+    if (voidageMethod_ != "centre" && voidageMethod_ != "divided")
+    {
+        FatalIOErrorInFunction(dict)
+            << "voidageMethod " << voidageMethod_ << " is unknown; valid: centre divided"
+            << exit(FatalIOError);
+    }
+    if (minVoidage_ < 0 || minVoidage_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "minVoidage " << minVoidage_ << " must be in [0, 1) (0: no bound)" << exit(FatalIOError);
+    }
+    const word dragName(dict.lookupOrDefault<word>("dragModel", "ErgunWenYu"));
+    const rfb::DragLaw law = rfb::dragLawByName(dragName);
+    if (!law)
+    {
+        wordList names;
+        for (const std::string& n : rfb::dragLawNames()) names.append(word(n));
+        FatalIOErrorInFunction(dict)
+            << "dragModel " << dragName << " is unknown; valid: " << names << exit(FatalIOError);
+    }
+    exchange_.reset(new rfb::MomentumExchange(law, fluidDensity, viscosity*fluidDensity, modelA ? 1.0 : 0.0));
+    router_.reset(new rfb::ParticleRouter(MPI_COMM_WORLD));
+    partRouter_.reset(new rfb::ParticleRouter(MPI_COMM_WORLD));
+
+    buildGrid(dict.subDict("grid"));
+
+    const word source(dict.get<word>("particles"));
+    if (source == "frozen")
+    {
+        readFrozen(dict.subDict("frozenCoeffs").get<fileName>("file").expand());
+    }
+    else if (source == "liggghts")
+    {
+        const dictionary& coeffs = dict.subDict("liggghtsCoeffs");
+        demTimeStep_ = coeffs.get<scalar>("demTimeStep");
+        demStepsPerCfdStep_ = coeffs.get<label>("demStepsPerCfdStep");
+        if (demTimeStep_ <= 0 || demStepsPerCfdStep_ < 1)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "demTimeStep must be > 0 and demStepsPerCfdStep >= 1" << exit(FatalIOError);
+        }
+        // One source of truth: the DEM script gets the time step, the coupling interval and
+        // the frame from this dictionary as LIGGGHTS variables.
+        std::vector<std::pair<std::string, std::string>> variables;
+        auto add = [&variables](const std::string& name, scalar value)
+        {
+            std::ostringstream s;
+            s.precision(17);
+            s << value;
+            variables.push_back({name, s.str()});
+        };
+        add("dt", demTimeStep_);
+        add("couplingSteps", demStepsPerCfdStep_);
+        const dictionary frame(dict.subOrEmptyDict("frame"));
+        const vector omega(frame.lookupOrDefault<vector>("omega", Zero));
+        const vector origin(frame.lookupOrDefault<vector>("origin", Zero));
+        add("omegaX", omega.x()); add("omegaY", omega.y()); add("omegaZ", omega.z());
+        add("originX", origin.x()); add("originY", origin.y()); add("originZ", origin.z());
+        const dictionary extra(coeffs.subOrEmptyDict("variables"));
+        for (const entry& e : extra)
+        {
+            variables.push_back({e.keyword(), e.stream().toString()});
+        }
+        const fileName script(coeffs.get<fileName>("script").expand());
+        if (!isFile(script))
+        {
+            FatalIOErrorInFunction(coeffs) << "DEM script " << script << " not found" << exit(FatalIOError);
+        }
+        const auto start = std::chrono::steady_clock::now();
+        host_.reset
+        (
+            new rfb::LiggghtsHost
+            (
+                MPI_COMM_WORLD,
+                script,
+                variables,
+                coeffs.lookupOrDefault<fileName>("log", "log.liggghts"),
+                coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts")
+            )
+        );
+        demSeconds_ += secondsSince(start);
+        if (!host_->hasForceFix())
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "the DEM script " << script << " defines no 'fix ID all cfd/force': the gas "
+                << "could not push the particles" << exit(FatalIOError);
+        }
+        globalParticles_ = host_->globalCount();
+        Info<< "cfdDemFoam: LIGGGHTS hosted in-process, " << globalParticles_ << " particles, "
+            << demStepsPerCfdStep_ << " DEM steps of " << demTimeStep_ << " s per CFD step" << endl;
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "particles " << source << " is unknown; valid: frozen liggghts" << exit(FatalIOError);
+    }
+}
+
+CfdDemCoupling::~CfdDemCoupling()
+{}
+
+scalar CfdDemCoupling::couplingTimeStep() const
+{
+    return host_ ? demTimeStep_*demStepsPerCfdStep_ : -1;
+}
+
+void CfdDemCoupling::buildGrid(const dictionary& gridDict)
+{
+    const word type(gridDict.get<word>("type"));
+    const pointField& points = mesh_.points();
+    const boundBox box(points, true);
+    const scalar tolerance = 1e-9*box.mag();
+    if (type == "cartesian")
+    {
+        std::vector<double> xs, ys, zs;
+        for (const point& p : points) { xs.push_back(p.x()); ys.push_back(p.y()); zs.push_back(p.z()); }
+        grid_.reset
+        (
+            new rfb::CartesianGrid
+            (
+                rfb::GradedAxis(distinctValues(xs, tolerance)),
+                rfb::GradedAxis(distinctValues(ys, tolerance)),
+                rfb::GradedAxis(distinctValues(zs, tolerance))
+            )
+        );
+    }
+    else if (type == "cylindrical")
+    {
+        const vector origin(gridDict.get<vector>("origin"));
+        vector axis(gridDict.get<vector>("axis"));
+        axis /= mag(axis);
+        vector e1(gridDict.get<vector>("reference"));
+        e1 -= axis*(e1 & axis);
+        e1 /= mag(e1);
+        const vector e2(axis ^ e1);
+        std::vector<double> rs, zs, thetas;
+        for (const point& p : points)
+        {
+            const vector d(p - origin);
+            const scalar a = d & e1, b = d & e2;
+            rs.push_back(std::sqrt(a*a + b*b));
+            zs.push_back(d & axis);
+            scalar theta = std::atan2(b, a);
+            if (theta < -0.5*tolerance/box.mag()) theta += constant::mathematical::twoPi;
+            thetas.push_back(theta);
+        }
+        const std::vector<double> distinctTheta(distinctValues(thetas, 1e-9));
+        int nTheta = static_cast<int>(distinctTheta.size());
+        if (nTheta > 1 && constant::mathematical::twoPi - distinctTheta.back() < 1e-9) --nTheta;
+        for (int j = 0; j < nTheta; ++j)
+        {
+            if (mag(distinctTheta[j] - j*constant::mathematical::twoPi/nTheta) > 1e-6)
+            {
+                FatalIOErrorInFunction(gridDict)
+                    << "mesh points are not on " << nTheta << " equal sectors from 'reference' "
+                    << e1 << ": the cylindrical grid does not describe this mesh" << exit(FatalIOError);
+            }
+        }
+        grid_.reset
+        (
+            new rfb::CylindricalGrid
+            (
+                toRfb(origin), toRfb(axis), toRfb(e1),
+                rfb::GradedAxis(distinctValues(rs, tolerance)), nTheta,
+                rfb::GradedAxis(distinctValues(zs, tolerance))
+            )
+        );
+    }
+    else
+    {
+        FatalIOErrorInFunction(gridDict)
+            << "grid type " << type << " is unknown; valid: cartesian cylindrical" << exit(FatalIOError);
+    }
+
+    // Each structured cell must be exactly one mesh cell.
+    const label nStructured = grid_->cellCount();
+    localCellOfStructured_.setSize(nStructured, -1);
+    ownerOfStructured_.setSize(nStructured, -1);
+    label clashes = 0;
+    forAll(mesh_.C(), celli)
+    {
+        const label s = grid_->locate(toRfb(mesh_.C()[celli]));
+        if (s < 0 || localCellOfStructured_[s] >= 0) { ++clashes; continue; }
+        localCellOfStructured_[s] = celli;
+        ownerOfStructured_[s] = Pstream::myProcNo();
+    }
+    Pstream::listCombineGather(ownerOfStructured_, maxEqOp<label>());
+    Pstream::listCombineScatter(ownerOfStructured_);
+    reduce(clashes, sumOp<label>());
+    const label missing = std::count(ownerOfStructured_.begin(), ownerOfStructured_.end(), -1);
+    if (clashes || missing || nStructured != returnReduce(mesh_.nCells(), sumOp<label>()))
+    {
+        FatalIOErrorInFunction(gridDict)
+            << "the " << type << " grid (" << nStructured << " cells) does not match the mesh ("
+            << returnReduce(mesh_.nCells(), sumOp<label>()) << " cells): " << clashes
+            << " cells unplaced, " << missing << " grid cells without a mesh cell" << exit(FatalIOError);
+    }
+    Info<< "cfdDemFoam: " << type << " grid of " << nStructured << " cells matches the mesh" << endl;
+}
+
+void CfdDemCoupling::readFrozen(const fileName& file)
+{
+    // x y z d per line (m); '#' starts a comment. Every rank reads the file and keeps a
+    // round-robin share, as a DEM decomposition would, so the routing path is the same.
+    std::ifstream in(file);
+    if (!in)
+    {
+        FatalErrorInFunction << "cannot read frozen particles from " << file << exit(FatalError);
+    }
+    std::string line;
+    label index = 0, lineNo = 0;
+    while (std::getline(in, line))
+    {
+        ++lineNo;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        double x, y, z, d;
+        if (!(s >> x >> y >> z >> d) || !(d > 0))
+        {
+            FatalErrorInFunction << file << " line " << lineNo << ": expected 'x y z d' with d > 0, got '"
+                << line.c_str() << "'" << exit(FatalError);
+        }
+        if (index++ % Pstream::nProcs() == Pstream::myProcNo())
+        {
+            state_.insert(state_.end(), {x, y, z, 0.0, 0.0, 0.0, d});
+        }
+    }
+    globalParticles_ = index;
+    Info<< "cfdDemFoam: " << index << " frozen particles from " << file << endl;
+}
+
+void CfdDemCoupling::locateAndRoute(const volVectorField& U)
+{
+    const label n = state_.size()/7;
+    std::vector<double> records, parts;
+    std::vector<int> destinations, partDestinations;
+    routedIndex_.assign(n, -1);
+    label outside = 0, routed = 0;
+    double particleVolume = 0.0, outsideVolume = 0.0;
+    const bool divided = voidageMethod_ == "divided";
+    for (label i = 0; i < n; ++i)
+    {
+        const double* s = &state_[7*i];
+        const rfb::Vector3 centre(s[0], s[1], s[2]);
+        const int cell = grid_->locate(centre);
+        const double radius = 0.5*s[6];
+        const double volume = constant::mathematical::pi/6.0*s[6]*s[6]*s[6];
+        particleVolume += volume;
+        if (cell < 0) { ++outside; outsideVolume += volume; continue; }
+        routedIndex_[i] = routed++;
+        records.insert(records.end(), {double(cell), s[3], s[4], s[5], s[6]});
+        destinations.push_back(ownerOfStructured_[cell]);
+        if (!divided)
+        {
+            parts.insert(parts.end(), {double(cell), volume});
+            partDestinations.push_back(ownerOfStructured_[cell]);
+            continue;
+        }
+        for (const rfb::Vector3& offset : rfb::dividedSphereCentroids())
+        {
+            const int partCell = grid_->locate(centre + offset*radius);
+            if (partCell < 0) { outsideVolume += volume/24.0; continue; }  // counted, not lost
+            parts.insert(parts.end(), {double(partCell), volume/24.0});
+            partDestinations.push_back(ownerOfStructured_[partCell]);
+        }
+    }
+    outsideParticles_ = returnReduce(outside, sumOp<label>());
+    particleVolume_ = returnReduce(particleVolume, sumOp<scalar>());
+    outsideVolume_ = returnReduce(outsideVolume, sumOp<scalar>());
+
+    const std::vector<double> got = router_->send(records, 5, destinations);
+    received_.resize(router_->receivedCount());
+    for (int k = 0; k < router_->receivedCount(); ++k)
+    {
+        Received& r = received_[k];
+        r.cell = localCellOfStructured_[int(got[5*k])];
+        r.v[0] = got[5*k + 1]; r.v[1] = got[5*k + 2]; r.v[2] = got[5*k + 3];
+        r.d = got[5*k + 4];
+    }
+    const std::vector<double> gotParts = partRouter_->send(parts, 2, partDestinations);
+    receivedCell_.resize(partRouter_->receivedCount());
+    receivedVolume_.resize(partRouter_->receivedCount());
+    for (int k = 0; k < partRouter_->receivedCount(); ++k)
+    {
+        receivedCell_[k] = localCellOfStructured_[int(gotParts[2*k])];
+        receivedVolume_[k] = gotParts[2*k + 1];
+    }
+    (void)U;
+}
+
+void CfdDemCoupling::evolve
+(
+    volScalarField& voidage,
+    volScalarField& Ksl,
+    volVectorField& Us,
+    const volVectorField& U
+)
+{
+    if (host_)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        host_->run(demStepsPerCfdStep_);
+        host_->particles(state_);
+        demSeconds_ += secondsSince(start);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    locateAndRoute(U);
+
+    // Voidage from the solid volume each cell received.
+    scalarField solid(mesh_.nCells(), 0.0);
+    forAll(receivedCell_, k) solid[receivedCell_[k]] += receivedVolume_[k];
+    const scalarField& V = mesh_.V();
+    label bounded = 0;
+    scalarField& eps = voidage.primitiveFieldRef();
+    forAll(eps, celli)
+    {
+        eps[celli] = 1.0 - solid[celli]/V[celli];
+        if (minVoidage_ > 0 && eps[celli] < minVoidage_) { eps[celli] = minVoidage_; ++bounded; }
+    }
+    boundedCells_ = returnReduce(bounded, sumOp<label>());
+    voidage.correctBoundaryConditions();
+    // sum over cells of (1 - eps) dV + volume outside the mesh = sum of particle volumes
+    {
+        const scalar inCells = gSum((1.0 - eps)*V);
+        volumeError_ = particleVolume_ > 0
+            ? mag(inCells + outsideVolume_ - particleVolume_)/particleVolume_ : 0;
+        if (boundedCells_) volumeError_ = -1;  // the bound changes the sum on purpose: reported
+    }
+
+    // Drag coefficients from the voidage and slip at the start of the step.
+    std::vector<rfb::ExchangeParticle> particles(received_.size());
+    forAll(received_, k)
+    {
+        particles[k].cell = received_[k].cell;
+        particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
+        particles[k].diameter = received_[k].d;
+    }
+    std::vector<double> epsCells(eps.begin(), eps.end());
+    std::vector<rfb::Vector3> Ucells(mesh_.nCells());
+    forAll(U, celli) Ucells[celli] = toRfb(U[celli]);
+    exchange_->computeCoefficients(particles, epsCells, Ucells, mesh_.nCells());
+    const std::vector<double>& K = exchange_->cellCoefficient();
+    const std::vector<rfb::Vector3>& KV = exchange_->cellMomentum();
+    forAll(Ksl, celli)
+    {
+        Ksl[celli] = K[celli]/(rho_*V[celli]);
+        Us[celli] = K[celli] > 0 ? vector(KV[celli].x, KV[celli].y, KV[celli].z)/K[celli] : vector::zero;
+    }
+    Ksl.correctBoundaryConditions();
+    Us.correctBoundaryConditions();
+    couplingSeconds_ += secondsSince(start);
+}
+
+void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& p)
+{
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<rfb::ExchangeParticle> particles(received_.size());
+    forAll(received_, k)
+    {
+        particles[k].cell = received_[k].cell;
+        particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
+        particles[k].diameter = received_[k].d;
+    }
+    std::vector<rfb::Vector3> Ucells(mesh_.nCells());
+    forAll(U, celli) Ucells[celli] = toRfb(U[celli]);
+    const std::vector<rfb::Vector3> drag = exchange_->particleForces(particles, Ucells);
+
+    // Momentum balance of the exchange, summed over all ranks.
+    rfb::Vector3 onParticles;
+    for (const rfb::Vector3& f : drag) onParticles += f;
+    const rfb::Vector3 onGas = exchange_->totalGasForce(Ucells);
+    vector sums[2] = {vector(onParticles.x, onParticles.y, onParticles.z), vector(onGas.x, onGas.y, onGas.z)};
+    reduce(sums[0], sumOp<vector>());
+    reduce(sums[1], sumOp<vector>());
+    lastImbalance_ = mag(sums[0] + sums[1])/max(mag(sums[0]), VSMALL);
+
+    // Model A: the gas carries eps grad p, the particles the rest, -V_p grad P.
+    const volVectorField gradP(fvc::grad(p));
+    std::vector<double> answers(3*drag.size());
+    forAll(received_, k)
+    {
+        vector f(drag[k].x, drag[k].y, drag[k].z);
+        if (modelA_)
+        {
+            const scalar d = received_[k].d;
+            f -= constant::mathematical::pi/6.0*d*d*d*rho_*gradP[received_[k].cell];
+        }
+        answers[3*k] = f.x(); answers[3*k + 1] = f.y(); answers[3*k + 2] = f.z();
+    }
+    const std::vector<double> back = router_->reply(answers, 3);
+    if (host_)
+    {
+        std::vector<double> forces(state_.size()/7*3, 0.0);
+        forAll(routedIndex_, i)
+        {
+            const int r = routedIndex_[i];
+            if (r < 0) continue;  // outside the mesh: no gas, no force (counted in report)
+            forces[3*i] = back[3*r]; forces[3*i + 1] = back[3*r + 1]; forces[3*i + 2] = back[3*r + 2];
+        }
+        host_->setForces(forces);
+    }
+    couplingSeconds_ += secondsSince(start);
+}
+
+void CfdDemCoupling::report(Ostream& os, const volScalarField& voidage) const
+{
+    os  << "voidage " << gMin(voidage.primitiveField()) << " to " << gMax(voidage.primitiveField())
+        << ", particles " << globalParticles_ << " (outside mesh " << outsideParticles_ << ")"
+        << ", bounded cells " << boundedCells_ << ", solid volume error "
+        << (volumeError_ < 0 ? word("n/a (bound bit)") : word(Foam::name(volumeError_)))
+        << ", exchange imbalance " << lastImbalance_;
+}
+
+} // namespace Foam

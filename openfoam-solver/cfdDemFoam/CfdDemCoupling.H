@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::CfdDemCoupling
+
+Description
+    The particle side of cfdDemFoam: advances the particles (LIGGGHTS in this
+    process, or frozen ones read from a file), computes the voidage of each
+    cell (centre or divided method), the implicit drag coefficient and mean
+    particle velocity the gas equation needs, and after the gas solve the
+    force on every particle, equal and opposite to what the gas received.
+
+    Particles are located by index arithmetic on the structured grid the mesh
+    was made as (coupling/StructuredGrid), checked against the mesh at start;
+    particle records travel point to point between the DEM rank and the rank
+    owning their cell (coupling/ParticleRouter).
+
+    Dictionary constant/couplingProperties: see the case READMEs and
+    openfoam-solver/cfdDemFoam/README.md.
+\*---------------------------------------------------------------------------*/
+#ifndef CfdDemCoupling_H
+#define CfdDemCoupling_H
+
+#include "fvCFD.H"
+
+#include <memory>
+#include <vector>
+
+namespace rfb
+{
+class StructuredGrid;
+class ParticleRouter;
+class MomentumExchange;
+class LiggghtsHost;
+}
+
+namespace Foam
+{
+
+class CfdDemCoupling
+{
+public:
+    CfdDemCoupling
+    (
+        const fvMesh& mesh,
+        const IOdictionary& dict,
+        scalar fluidDensity,
+        scalar viscosity,
+        bool modelA
+    );
+    ~CfdDemCoupling();
+
+    //- CFD time step implied by the DEM settings (LIGGGHTS mode), else -1
+    scalar couplingTimeStep() const;
+
+    //- Advance the particles one coupling interval; set voidage, Ksl (1/s) and Us
+    void evolve
+    (
+        volScalarField& voidage,
+        volScalarField& Ksl,
+        volVectorField& Us,
+        const volVectorField& U
+    );
+
+    //- Forces on the particles from the solved gas (kinematic p)
+    void applyForces(const volVectorField& U, const volScalarField& p);
+
+    //- One line: voidage range, outside particles, bounded cells, balance
+    void report(Ostream& os, const volScalarField& voidage) const;
+
+    scalar demSeconds() const { return demSeconds_; }
+    scalar couplingSeconds() const { return couplingSeconds_; }
+    label particleCount() const { return globalParticles_; }
+
+private:
+    void buildGrid(const dictionary& gridDict);
+    void readFrozen(const fileName& file);
+    void locateAndRoute(const volVectorField& U);
+
+    const fvMesh& mesh_;
+    scalar rho_;
+    bool modelA_;
+    word voidageMethod_;
+    scalar minVoidage_;
+    std::unique_ptr<rfb::StructuredGrid> grid_;
+    labelList localCellOfStructured_;
+    labelList ownerOfStructured_;
+    std::unique_ptr<rfb::ParticleRouter> router_;
+    std::unique_ptr<rfb::ParticleRouter> partRouter_;
+    std::unique_ptr<rfb::MomentumExchange> exchange_;
+    std::unique_ptr<rfb::LiggghtsHost> host_;
+    label demStepsPerCfdStep_;
+    scalar demTimeStep_;
+
+    // DEM-side particles (this rank, DEM order): x y z vx vy vz d
+    std::vector<double> state_;
+    std::vector<int> routedIndex_;       // local particle -> position in the routed list, -1 outside
+    // CFD-side particles (received, owner order)
+    std::vector<int> receivedCell_;
+    std::vector<double> receivedVolume_;
+    struct Received { int cell; double v[3]; double d; };
+    std::vector<Received> received_;
+
+    label globalParticles_;
+    label outsideParticles_;
+    label boundedCells_;
+    scalar lastImbalance_;
+    scalar particleVolume_, outsideVolume_, volumeError_;
+    scalar demSeconds_, couplingSeconds_;
+};
+
+} // namespace Foam
+
+#endif

@@ -1,0 +1,126 @@
+/*---------------------------------------------------------------------------*\
+Application
+    cfdDemFoam
+
+Description
+    Locally averaged (Anderson & Jackson) incompressible gas with PIMPLE,
+    coupled to LIGGGHTS hosted in the same process (or to frozen particles):
+    the DEM-CFD model of Nakamura, Iwasaki & Watano (Chem. Pharm. Bull. 54(6)
+    2006) for film coating in a rotating fluidized bed. Model A (the paper's
+    eps grad p in the gas) or B; viscous or the paper's inviscid limit; drag
+    implicit in the gas; optional rotating frame (Coriolis, centrifugal).
+
+    Each time step: DEM steps -> voidage, drag coefficients -> gas PIMPLE ->
+    forces on the particles.
+\*---------------------------------------------------------------------------*/
+
+#include <mpi.h>
+
+#include <chrono>
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "CfdDemCoupling.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "CFD-DEM: voidage-averaged gas coupled to LIGGGHTS (or frozen particles)"
+    );
+
+    #include "setRootCase.H"
+
+    // LIGGGHTS and our router need MPI also in a serial run, where OpenFOAM leaves it off.
+    int mpiUp = 0;
+    MPI_Initialized(&mpiUp);
+    const bool ownMpi = !mpiUp;
+    if (ownMpi) MPI_Init(&argc, &argv);
+
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "createFields.H"
+
+    const scalar demDeltaT = particles.couplingTimeStep();
+    if (demDeltaT > 0 && mag(runTime.deltaTValue() - demDeltaT) > 1e-9*demDeltaT)
+    {
+        Info<< "cfdDemFoam: CFD time step set to demTimeStep x demStepsPerCfdStep = " << demDeltaT
+            << " s (controlDict has " << runTime.deltaTValue() << ")" << endl;
+        runTime.setDeltaT(demDeltaT);
+    }
+
+    const auto wallStart = std::chrono::steady_clock::now();
+    const scalar startTime = runTime.value();
+    const scalar span = max(runTime.endTime().value() - startTime, SMALL);
+    scalar nextProgress = startTime;
+
+    const label fromPatch = mesh.boundaryMesh().findPatchID(pressureDropFrom);
+    const label toPatch = mesh.boundaryMesh().findPatchID(pressureDropTo);
+    autoPtr<OFstream> pressureFile;
+    if (Pstream::master() && fromPatch >= 0 && toPatch >= 0)
+    {
+        mkDir(runTime.globalPath()/"postProcessing");
+        pressureFile.reset(new OFstream(runTime.globalPath()/"postProcessing"/"pressureDrop.dat"));
+        pressureFile() << "# time  pressureDrop(Pa) " << pressureDropFrom << " - " << pressureDropTo << nl;
+    }
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        ++runTime;
+
+        particles.evolve(voidage, Ksl, Us, U);
+        voidagef = fvc::interpolate(voidage);
+        phiEps = voidagef*phi;
+
+        while (pimple.loop())
+        {
+            #include "UEqn.H"
+
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        particles.applyForces(U, p);
+
+        if (fromPatch >= 0 && toPatch >= 0)
+        {
+            const scalar pFrom = gSum(p.boundaryField()[fromPatch]*mesh.magSf().boundaryField()[fromPatch])
+                /gSum(mesh.magSf().boundaryField()[fromPatch]);
+            const scalar pTo = gSum(p.boundaryField()[toPatch]*mesh.magSf().boundaryField()[toPatch])
+                /gSum(mesh.magSf().boundaryField()[toPatch]);
+            if (pressureFile.valid())
+            {
+                pressureFile() << runTime.value() << " " << rho.value()*(pFrom - pTo) << nl;
+            }
+        }
+
+        runTime.write();
+
+        const bool last = !runTime.run();
+        if (runTime.value() >= nextProgress - 0.5*runTime.deltaTValue() || last)
+        {
+            nextProgress += progressInterval;
+            const double wall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+            const scalar done = (runTime.value() - startTime)/span;
+            const double dem = particles.demSeconds(), coupling = particles.couplingSeconds();
+            const double cfd = max(wall - dem - coupling, 0.0);
+            Info<< "progress: t = " << runTime.value() << " s (" << 100*done << " %), wall " << wall
+                << " s, ETA " << (done > 0 ? wall*(1 - done)/done : 0) << " s; DEM "
+                << 100*dem/max(wall, SMALL) << " %, CFD " << 100*cfd/max(wall, SMALL) << " %, coupling "
+                << 100*coupling/max(wall, SMALL) << " %; ";
+            particles.report(Info, voidage);
+            Info<< endl;
+        }
+    }
+
+    Info<< "End\n" << endl;
+
+    if (ownMpi) MPI_Finalize();
+    return 0;
+}
