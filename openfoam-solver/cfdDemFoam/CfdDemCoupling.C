@@ -122,7 +122,7 @@ CfdDemCoupling::CfdDemCoupling
             s << value;
             variables.push_back({name, s.str()});
         };
-        add("dt", demTimeStep_);
+        add("demTimeStep", demTimeStep_);
         add("couplingSteps", demStepsPerCfdStep_);
         const dictionary frame(dict.subOrEmptyDict("frame"));
         const vector omega(frame.lookupOrDefault<vector>("omega", Zero));
@@ -132,7 +132,34 @@ CfdDemCoupling::CfdDemCoupling
         const dictionary extra(coeffs.subOrEmptyDict("variables"));
         for (const entry& e : extra)
         {
-            variables.push_back({e.keyword(), e.stream().toString()});
+            // strings (quoted, $VARS expanded), words and numbers, one token each
+            ITstream& is = e.stream();
+            token t(is);
+            std::string value;
+            if (t.isString())
+            {
+                string text(t.stringToken());
+                text.expand();
+                value = text;
+            }
+            else if (t.isWord())
+            {
+                value = t.wordToken();
+            }
+            else if (t.isNumber())
+            {
+                std::ostringstream s;
+                s.precision(17);
+                s << t.number();
+                value = s.str();
+            }
+            else
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "variables/" << e.keyword() << ": expected one string, word or number"
+                    << exit(FatalIOError);
+            }
+            variables.push_back({e.keyword(), value});
         }
         const fileName script(coeffs.get<fileName>("script").expand());
         if (!isFile(script))
@@ -147,8 +174,8 @@ CfdDemCoupling::CfdDemCoupling
                 MPI_COMM_WORLD,
                 script,
                 variables,
-                coeffs.lookupOrDefault<fileName>("log", "log.liggghts"),
-                coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts")
+                coeffs.lookupOrDefault<fileName>("log", "log.liggghts").expand(),
+                coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts").expand()
             )
         );
         demSeconds_ += secondsSince(start);

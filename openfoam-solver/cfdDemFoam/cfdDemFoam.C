@@ -41,6 +41,7 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
+    #include "setDistributorInflow.H"
 
     const scalar demDeltaT = particles.couplingTimeStep();
     if (demDeltaT > 0 && mag(runTime.deltaTValue() - demDeltaT) > 1e-9*demDeltaT)

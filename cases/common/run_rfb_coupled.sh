@@ -1,0 +1,119 @@
+#!/bin/bash
+# Coupled RFB case driver (used by cases/rfb-reduced/Allrun and cases/rfb-paper/Allrun):
+# copies the template cases/common/rfb_cfd into a run folder, fills in couplingProperties,
+# makes the annulus mesh, starts from the spun-up DEM bed of cases/rfb-dem, runs cfdDemFoam
+# (serial or mpirun -parallel), converts to VTK and plots.
+set -euo pipefail
+
+COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "$COMMON/../.." && pwd)"
+BIN="$ROOT/build/bin"
+PYTHON=/usr/bin/python3
+export WM_PROJECT_DIR=/usr/share/openfoam
+
+usage() {
+    cat <<USAGE
+Usage: Allrun [options]
+  --G G              centrifugal acceleration at the wall in g (default 10; paper: 10 20 40)
+  --umf-multiple M   superficial gas velocity u0 = M u_mf(G) (default 1.8; paper: 1.8 2.1)
+  --end T            simulated time in s (default: reduced 1.0, full 0.5)
+  --np N             MPI ranks (default 1)
+  --model A|B        gas model (default A, the paper's)
+  --inviscid         the paper's inviscid gas (default: viscous, laminar air)
+  --voidage centre|divided   (default centre, the paper's)
+  --steps N          DEM steps per CFD step (default 10)
+  --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-rotating/bed_spunup.restart,
+                     made by cases/rfb-dem/Allrun when missing)
+  --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf inside the case)
+  -h, --help         this text
+USAGE
+}
+die() { echo "Allrun: error: $*" >&2; exit 2; }
+need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
+number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
+
+variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+while [[ $# -gt 0 ]]; do
+    case "$1" in
+        --variant) need "$@"; variant="$2"; shift 2 ;;
+        --case) need "$@"; caseDir="$2"; shift 2 ;;
+        --G) need "$@"; G="$2"; shift 2 ;;
+        --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
+        --end) need "$@"; end="$2"; shift 2 ;;
+        --np) need "$@"; np="$2"; shift 2 ;;
+        --model) need "$@"; model="$2"; shift 2 ;;
+        --inviscid) viscous=false; shift ;;
+        --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --steps) need "$@"; steps="$2"; shift 2 ;;
+        --restart) need "$@"; restart="$2"; shift 2 ;;
+        --run-dir) need "$@"; runDir="$2"; shift 2 ;;
+        -h|--help) usage; exit 0 ;;
+        *) usage >&2; die "unknown option '$1'" ;;
+    esac
+done
+[[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
+[[ -n "$caseDir" ]] || die "--case is required"
+number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
+[[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
+[[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
+[[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
+number --end "$end"
+for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
+
+if [[ -z "$restart" ]]; then
+    restart="$ROOT/cases/rfb-dem/run/$variant-rotating/bed_spunup.restart"
+    if [[ ! -f "$restart" ]]; then
+        echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only)"
+        if [[ "$variant" == full ]]; then "$ROOT/cases/rfb-dem/Allrun" --full --coat 0 --np "$np"
+        else "$ROOT/cases/rfb-dem/Allrun" --coat 0 --np "$np"; fi
+    fi
+fi
+[[ -f "$restart" ]] || die "spun-up DEM bed $restart not found"
+restart="$(cd "$(dirname "$restart")" && pwd)/$(basename "$restart")"
+info="$(dirname "$restart")/run_info.txt"
+[[ -f "$info" ]] || die "$info (depth, periodicity of the bed) not found next to the restart"
+depth=$(sed -n 's/^depth=//p' "$info"); periodic=$(sed -n 's/^periodic=//p' "$info")
+[[ -n "$depth" && -n "$periodic" ]] || die "$info lacks depth= or periodic="
+
+omega=$("$PYTHON" -c "import math,sys; sys.path.insert(0,'$COMMON'); import paper_params as p; v=p.read(); print(repr(math.sqrt($G*v['g0']/v['R'])))")
+dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
+u0=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" | sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p')
+[[ -n "$u0" ]] || die "rfb-umf gave no u0"
+
+[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf"
+mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
+rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,[0-9]*}
+cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
+fill() {  # fill FILE: replace the @NAME@ placeholders
+    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
+        -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
+        -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
+        -e "s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|0.05|; s|@NP@|$np|" "$1"
+}
+fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
+fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
+fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" && mv "$runDir/system/decomposeParDict.tmp" "$runDir/system/decomposeParDict"
+rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
+mkdir -p "$runDir/postProcessing"
+
+meshArgs=(--depth "$depth"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
+"$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
+blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+
+echo "Allrun: $variant RFB, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
+     "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
+start=$(date +%s)
+if [[ "$np" -gt 1 ]]; then
+    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"
+    extra=(); [[ "$np" -gt 2 ]] && extra=(--oversubscribe)
+    mpirun --allow-run-as-root "${extra[@]}" -np "$np" "$BIN/cfdDemFoam" -case "$runDir" -parallel \
+        2>&1 | tee "$runDir/log.cfdDemFoam" | grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed"
+else
+    "$BIN/cfdDemFoam" -case "$runDir" 2>&1 | tee "$runDir/log.cfdDemFoam" | \
+        grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+fi
+grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
+echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
+foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
+"$PYTHON" "$COMMON/plot_coupled.py" "$runDir" --u0 "$u0" --omega "$omega" || die "plotting failed"

@@ -1,0 +1,44 @@
+// Distributor inflow (couplingProperties/distributor, optional): gas enters through the
+// cylindrical distributor at the superficial velocity u0, radially inward. Swirl `none`: no
+// tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
+// distributor. In the rotating frame the lab velocity is seen minus omega x r. The patch
+// voidage must be 1 (particle-free plenum), so interstitial = superficial there.
+if (couplingProperties.found("distributor"))
+{
+    const dictionary& dist = couplingProperties.subDict("distributor");
+    const word patchName(dist.get<word>("patch"));
+    const label patchi = mesh.boundaryMesh().findPatchID(patchName);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(dist) << "distributor patch " << patchName << " not in the mesh"
+            << exit(FatalIOError);
+    }
+    const scalar u0 = dist.get<scalar>("superficialVelocity");
+    vector axis(dist.get<vector>("axis"));
+    axis /= mag(axis);
+    const point axisOrigin(dist.lookupOrDefault<point>("origin", Zero));
+    const word swirl(dist.lookupOrDefault<word>("swirl", "none"));
+    if (swirl != "none" && swirl != "vessel")
+    {
+        FatalIOErrorInFunction(dist) << "swirl " << swirl << " is unknown; valid: none vessel"
+            << exit(FatalIOError);
+    }
+    if (!isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi]))
+    {
+        FatalIOErrorInFunction(dist) << "U on the distributor patch " << patchName
+            << " must be fixedValue (the solver sets its values)" << exit(FatalIOError);
+    }
+    const vectorField& Cf = mesh.Cf().boundaryField()[patchi];
+    vectorField inflow(Cf.size());
+    forAll(Cf, facei)
+    {
+        vector r(Cf[facei] - axisOrigin);
+        r -= axis*(axis & r);
+        vector lab(-u0*r/mag(r));
+        if (swirl == "vessel") lab += (omega.value() ^ r);
+        inflow[facei] = lab - (omega.value() ^ r);  // frame velocity (omega 0: lab)
+    }
+    U.boundaryFieldRef()[patchi] == inflow;
+    Info<< "cfdDemFoam: distributor " << patchName << ": u0 = " << u0 << " m/s inward, swirl " << swirl
+        << (rotating ? ", seen from the rotating frame" : "") << endl;
+}
