@@ -29,3 +29,11 @@ foreach(variant "A;centre;1" "B;divided;1" "A;divided;2")
   set_tests_properties(packed_bed_pressure_drop_matches_ergun_model${model}_${method}_np${np} PROPERTIES
     LABELS integration PROCESSORS ${np})
 endforeach()
+
+# The reduced coupled RFB case, short, serial and on two ranks: it must stay bounded.
+foreach(np 1 2)
+  add_test(NAME rfb_reduced_coupled_case_stays_bounded_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np ${np} --end 0.015)
+  set_tests_properties(rfb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
+    PROCESSORS ${np} TIMEOUT 900)
+endforeach()

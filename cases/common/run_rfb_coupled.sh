@@ -22,6 +22,7 @@ Usage: Allrun [options]
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
   --steps N          DEM steps per CFD step (default 10)
+  --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-rotating/bed_spunup.restart,
                      made by cases/rfb-dem/Allrun when missing)
   --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf inside the case)
@@ -32,7 +33,7 @@ die() { echo "Allrun: error: $*" >&2; exit 2; }
 need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
 number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
 
-variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -45,6 +46,7 @@ while [[ $# -gt 0 ]]; do
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
+        --filter) need "$@"; filter="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --run-dir) need "$@"; runDir="$2"; shift 2 ;;
         -h|--help) usage; exit 0 ;;
@@ -53,11 +55,12 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
 [[ -n "$caseDir" ]] || die "--case is required"
-number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
+number --filter "$filter"; number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
 number --end "$end"
+write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last time is written
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
 
 if [[ -z "$restart" ]]; then
@@ -82,21 +85,21 @@ u0=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" | sed -n 's/^u0 = .* = \([0-
 
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
-rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,[0-9]*}
+rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*}
 cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|0.05|; s|@NP@|$np|" "$1"
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
 fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
 fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
 fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" && mv "$runDir/system/decomposeParDict.tmp" "$runDir/system/decomposeParDict"
 rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
-mkdir -p "$runDir/postProcessing"
+mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
 
-meshArgs=(--depth "$depth"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
+meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
 "$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
 blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
 

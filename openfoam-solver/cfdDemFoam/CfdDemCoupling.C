@@ -161,6 +161,8 @@ CfdDemCoupling::CfdDemCoupling
             }
             variables.push_back({e.keyword(), value});
         }
+        finalCommands_ = coeffs.lookupOrDefault<List<string>>("finalCommands", List<string>());
+        for (string& line : finalCommands_) line.expand();
         const fileName script(coeffs.get<fileName>("script").expand());
         if (!isFile(script))
         {
@@ -178,7 +180,7 @@ CfdDemCoupling::CfdDemCoupling
                 coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts").expand()
             )
         );
-        demSeconds_ += secondsSince(start);
+        Info<< "cfdDemFoam: LIGGGHTS set-up took " << secondsSince(start) << " s" << endl;
         if (!host_->hasForceFix())
         {
             FatalIOErrorInFunction(coeffs)
@@ -198,6 +200,16 @@ CfdDemCoupling::CfdDemCoupling
 
 CfdDemCoupling::~CfdDemCoupling()
 {}
+
+void CfdDemCoupling::finish()
+{
+    if (!host_) return;
+    for (const string& line : finalCommands_)
+    {
+        Info<< "cfdDemFoam: LIGGGHTS: " << line.c_str() << endl;
+        host_->command(line);
+    }
+}
 
 scalar CfdDemCoupling::couplingTimeStep() const
 {

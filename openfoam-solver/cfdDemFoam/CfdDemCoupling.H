@@ -64,6 +64,10 @@ public:
     //- Forces on the particles from the solved gas (kinematic p)
     void applyForces(const volVectorField& U, const volScalarField& p);
 
+    //- End of the run: the LIGGGHTS commands of liggghtsCoeffs/finalCommands
+    //  (e.g. write_restart, write_dump), so that a run can be continued or inspected
+    void finish();
+
     //- One line: voidage range, outside particles, bounded cells, balance
     void report(Ostream& os, const volScalarField& voidage) const;
 
@@ -89,6 +93,7 @@ private:
     std::unique_ptr<rfb::MomentumExchange> exchange_;
     std::unique_ptr<rfb::LiggghtsHost> host_;
     label demStepsPerCfdStep_;
+    List<string> finalCommands_;
     scalar demTimeStep_;
 
     // DEM-side particles (this rank, DEM order): x y z vx vy vz d

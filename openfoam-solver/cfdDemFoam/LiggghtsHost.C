@@ -55,6 +55,11 @@ void LiggghtsHost::run(long steps)
     firstRun_ = false;
 }
 
+void LiggghtsHost::command(const std::string& line)
+{
+    lmp_->input->one(line.c_str());
+}
+
 int LiggghtsHost::count() const { return lmp_->atom->nlocal; }
 
 long LiggghtsHost::globalCount() const { return static_cast<long>(lmp_->atom->natoms); }

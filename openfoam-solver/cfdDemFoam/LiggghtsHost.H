@@ -34,6 +34,9 @@ public:
     // Advance the DEM by `steps` steps (set-up only on the first call).
     void run(long steps);
 
+    // Any LIGGGHTS command (e.g. write_restart at the end of a run).
+    void command(const std::string& line);
+
     // Local particles: x y z vx vy vz d per particle, in LIGGGHTS' local order.
     void particles(std::vector<double>& state) const;
     int count() const;

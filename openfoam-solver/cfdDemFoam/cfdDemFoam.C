@@ -108,7 +108,7 @@ int main(int argc, char *argv[])
             nextProgress += progressInterval;
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-            const scalar done = (runTime.value() - startTime)/span;
+            const scalar done = min((runTime.value() - startTime)/span, 1.0);
             const double dem = particles.demSeconds(), coupling = particles.couplingSeconds();
             const double cfd = max(wall - dem - coupling, 0.0);
             Info<< "progress: t = " << runTime.value() << " s (" << 100*done << " %), wall " << wall
@@ -119,6 +119,8 @@ int main(int argc, char *argv[])
             Info<< endl;
         }
     }
+
+    particles.finish();
 
     Info<< "End\n" << endl;
 
