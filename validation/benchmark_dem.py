@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""DEM cost on the paper's spun-up bed (30000 particles, 10 G), measured in one run.
+
+Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s spin-up):
+  lab-stock      /usr/bin/liggghts, lab frame: the 240-gon cylinder mesh turned by
+                 fix move/mesh rotate (the equivalent lab set-up), covers with surface_ang_vel,
+                 fix gravity; velocities turned into lab velocities (v + w x r)
+  lab-surface    the same with surface_ang_vel on the cylinder (cheaper, not equivalent)
+  rotating       liggghts-rfb, rotating frame: primitive walls at rest, fix rotating/frame
+  rotating+residence, +flux, +shadow   the same plus fix spray/coating with each model
+Each runs --steps steps on 1 and 2 ranks; the configurations are interleaved and repeated
+(--repeats) so that the machine's drift hits all alike; the median loop time is reported, as
+microseconds per particle-step (wall time / (steps x particles)) and as ratios.
+Writes a Markdown table to --out (default build/benchmarks/dem_benchmark.md) and prints it."""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+COMMON = os.path.join(ROOT, "cases", "common")
+CASE = os.path.join(ROOT, "cases", "rfb-dem")
+PYTHON = "/usr/bin/python3"
+
+HEADER = """atom_style      granular
+atom_modify     map array
+newton          off
+communicate     single vel yes
+units           si
+processors      * 1 *
+read_restart    {restart}
+neigh_modify    delay 0
+include         {common}/paper_dem.in
+include         {common}/contact_law.in
+variable omega  equal sqrt(10*${{g0}}/${{R}})
+variable periodic equal 0
+variable depth  equal ${{depth0}}
+variable yBack  equal -0.5*${{depth}}
+variable yFront equal  0.5*${{depth}}
+variable caseDir string {case}
+variable meshDir string {meshes}
+"""
+
+TO_LAB = """# rotating-frame velocities -> lab velocities: v + w x r, w = (0, omega, 0)
+variable vxLab atom vx+v_omega*z
+variable vzLab atom vz-v_omega*x
+velocity        all set v_vxLab NULL v_vzLab
+"""
+
+SPRAY = {
+    "residence": "model residence",
+    "flux": "model flux 1e-4",
+    "shadow": "model shadow 1e-4 2000",
+}
+
+
+def script(config, restart, meshes):
+    text = HEADER.format(restart=restart, common=COMMON, case=CASE, meshes=meshes)
+    if config.startswith("lab"):
+        text += TO_LAB
+        text += f"variable labWalls string {'surface' if config == 'lab-surface' else 'move'}\n"
+        text += f"include {CASE}/DEM/frame_lab.in\n"
+    else:
+        text += f"include {CASE}/DEM/frame_rotating.in\n"
+        model = config.split("+")[1] if "+" in config else None
+        if model:
+            text += ("fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.048 halfangle 30 "
+                     f"frame frame {SPRAY[model]}\n")
+    text += "thermo 1000\nrun {steps}\n"
+    return text
+
+
+def measure(binary, text, steps, np, work):
+    path = os.path.join(work, "in.bench")
+    with open(path, "w") as f:
+        f.write(text.replace("{steps}", str(steps)))
+    cmd = [binary, "-in", path, "-log", os.path.join(work, "log"), "-screen", os.path.join(work, "screen")]
+    if np > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd
+    result = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace", timeout=3600)
+    log = open(os.path.join(work, "log"), errors="replace").read()
+    if result.returncode != 0:
+        sys.exit(f"{' '.join(cmd)} failed:\n{log[-2000:]}{result.stderr[-1000:]}")
+    m = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", log)
+    if not m:
+        sys.exit(f"no loop time in the log of {binary}")
+    seconds, _, nsteps, atoms = m[-1]
+    builds = re.findall(r"Neighbor list builds = (\d+)", log)
+    return float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--restart", default=os.path.join(CASE, "run", "full-rotating", "bed_spunup.restart"))
+    p.add_argument("--steps", type=int, default=2000)
+    p.add_argument("--repeats", type=int, default=2)
+    p.add_argument("--np", default="1,2")
+    p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow")
+    p.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "dem_benchmark.md"))
+    a = p.parse_args()
+    if not os.path.isfile(a.restart):
+        sys.exit(f"{a.restart} not found: run cases/rfb-dem/Allrun --full --coat 0 first")
+    ours = os.path.join(ROOT, "build", "bin", "liggghts-rfb")
+    configs = a.configs.split(",")
+    ranks = [int(n) for n in a.np.split(",")]
+    times = {(c, n): [] for c in configs for n in ranks}
+    info = {}
+    with tempfile.TemporaryDirectory() as work:
+        meshes = os.path.join(work, "meshes")
+        subprocess.run([PYTHON, os.path.join(CASE, "make_meshes.py"), "--dir", meshes, "--depth", "0.051"],
+                       check=True, capture_output=True)
+        for repeat in range(a.repeats):
+            for n in ranks:
+                for c in configs:
+                    binary = "/usr/bin/liggghts" if c.startswith("lab") else ours
+                    seconds, steps, atoms, builds = measure(binary, script(c, a.restart, meshes), a.steps, n, work)
+                    times[(c, n)].append(seconds)
+                    info[(c, n)] = (steps, atoms, builds)
+                    print(f"repeat {repeat + 1}: {c:22s} np {n}: {seconds:8.2f} s, {builds} neighbour builds", flush=True)
+    lines = [f"DEM cost on the spun-up bed ({info[(configs[0], ranks[0])][1]} particles, 10 G), "
+             f"{a.steps} steps, median of {a.repeats}; us per particle-step = wall / (steps x particles)", "",
+             "| configuration | ranks | wall s | us/particle-step | vs lab-stock | vs rotating | neighbour builds |",
+             "|---|---|---|---|---|---|---|"]
+    for n in ranks:
+        base_lab = statistics.median(times[("lab-stock", n)]) if ("lab-stock", n) in times else None
+        base_rot = statistics.median(times[("rotating", n)]) if ("rotating", n) in times else None
+        for c in configs:
+            t = statistics.median(times[(c, n)])
+            steps, atoms, builds = info[(c, n)]
+            us = 1e6 * t / (steps * atoms)
+            vs_lab = f"{base_lab / t:.2f}x faster" if base_lab and c != "lab-stock" else "-"
+            vs_rot = f"+{100 * (t / base_rot - 1):.1f} %" if base_rot and c.startswith("rotating+") else "-"
+            lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} |")
+    os.makedirs(os.path.dirname(a.out), exist_ok=True)
+    open(a.out, "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
