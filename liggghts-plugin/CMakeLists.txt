@@ -4,7 +4,8 @@ add_library(rfbLiggghtsStyles SHARED
   argument_parser.cpp
   fix_rotating_frame.cpp
   fix_spray_coating.cpp
-  fix_cfd_force.cpp)
+  fix_cfd_force.cpp
+  per_atom_store.cpp)
 target_include_directories(rfbLiggghtsStyles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rfbLiggghtsStyles PUBLIC LIGGGHTS::liggghts rfbCoupling)
 # LIGGGHTS headers are C++98-era; keep their warnings out of ours.

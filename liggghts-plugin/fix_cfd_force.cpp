@@ -9,6 +9,7 @@
 #include "error.h"
 #include "fix_property_atom.h"
 #include "modify.h"
+#include "per_atom_store.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -29,23 +30,14 @@ FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
 
 void FixCfdForce::post_create()
 {
-  if (Fix *existing = modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", 3, 0, style, false)) {
-    property_ = static_cast<FixPropertyAtom *>(existing);
-    return;
-  }
-  std::vector<std::string> words = {propertyId_, "all", "property/atom", propertyId_, "vector",
-                                    "no", "no", "no", "0", "0", "0"};
-  std::vector<char *> fixarg;
-  for (auto &w : words) fixarg.push_back(&w[0]);
-  property_ = modify->add_fix_property_atom(static_cast<int>(fixarg.size()), fixarg.data(), style);
+  property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0}, false, style);
 }
 
 int FixCfdForce::setmask() { return POST_FORCE; }
 
 void FixCfdForce::init()
 {
-  property_ = static_cast<FixPropertyAtom *>(
-      modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", 3, 0, style, false));
+  property_ = rfb::findPerAtomStore(modify, propertyId_, 3, style);
   if (!property_) error->all(FLERR, ("Fix cfd/force: its per-particle store (fix " + propertyId_ + ") was deleted").c_str());
 }
 

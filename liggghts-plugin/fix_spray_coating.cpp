@@ -24,6 +24,7 @@
 #include "fix_property_atom.h"
 #include "fix_rotating_frame.h"
 #include "modify.h"
+#include "per_atom_store.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -183,25 +184,14 @@ void FixSprayCoating::post_create()
 {
   // Per-particle state lives in a fix property/atom: it migrates with the particles and is
   // kept in restart files. Columns: C_m, passes, time in zone, last exit (-1: never), in zone.
-  Fix *existing = modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector",
-                                            NCOLUMNS, 0, style, false);
-  if (existing) {
-    property_ = static_cast<FixPropertyAtom *>(existing);
-    return;
-  }
-  std::vector<std::string> words = {propertyId_, "all", "property/atom", propertyId_, "vector",
-                                    "yes", "no", "no", "0", "0", "0", "-1", "0"};
-  std::vector<char *> fixarg;
-  for (auto &w : words) fixarg.push_back(&w[0]);
-  property_ = modify->add_fix_property_atom(static_cast<int>(fixarg.size()), fixarg.data(), style);
+  property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, -1.0, 0.0}, true, style);
 }
 
 int FixSprayCoating::setmask() { return END_OF_STEP; }
 
 void FixSprayCoating::init()
 {
-  property_ = static_cast<FixPropertyAtom *>(
-      modify->find_fix_property(propertyId_.c_str(), "property/atom", "vector", NCOLUMNS, 0, style, false));
+  property_ = rfb::findPerAtomStore(modify, propertyId_, NCOLUMNS, style);
   if (!property_)
     error->all(FLERR, ("Fix spray/coating: its per-particle store (fix " + propertyId_ +
                        ") was deleted; do not unfix it").c_str());

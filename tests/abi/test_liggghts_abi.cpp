@@ -123,12 +123,3 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     delete lmp;
     allocations = nullptr;
 }
-
-int main(int argc, char** argv)
-{
-    MPI_Init(&argc, &argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    const int result = RUN_ALL_TESTS();
-    MPI_Finalize();
-    return result;
-}
