@@ -11,11 +11,13 @@ import subprocess
 import sys
 import tempfile
 
+COMMON = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "cases", "common"))
+
 EXACT = {"step", "entries", "inZone"}
 
 
 def run(binary, script, np, out):
-    cmd = [binary, "-in", script, "-var", "inputs", os.path.dirname(script), "-var", "out", out,
+    cmd = [binary, "-in", script, "-var", "inputs", os.path.dirname(script), "-var", "common", COMMON, "-var", "out", out,
            "-log", os.path.join(out, "log.liggghts"), "-screen", os.path.join(out, "screen.txt")]
     if np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd

@@ -9,10 +9,12 @@ import subprocess
 import sys
 import tempfile
 
+COMMON = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "cases", "common"))
+
 
 def run(binary, script, inputs, workdir, np):
     dump = os.path.join(workdir, "dump.txt")
-    cmd = [binary, "-in", script, "-var", "inputs", inputs, "-var", "dump", dump,
+    cmd = [binary, "-in", script, "-var", "inputs", inputs, "-var", "common", COMMON, "-var", "dump", dump,
            "-log", os.path.join(workdir, "log.liggghts"), "-screen", os.path.join(workdir, "screen.txt")]
     if np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd

@@ -13,8 +13,9 @@ newton off
 communicate single vel yes
 units si
 region box block -0.05 0.05 -0.05 0.05 -0.05 0.05 units box
-create_box 2 box
-include {inputs}/paper_contact.in
+create_box 3 box
+include {common}/paper_dem.in
+include {common}/contact_law.in
 create_atoms 1 single 0 0 0.01 units box
 set atom 1 diameter 0.002 density 1373
 fix integrate all nve/sphere
@@ -36,11 +37,11 @@ def main():
     if args.case not in cases:
         sys.exit(f"no case '{args.case}' in {args.cases}")
     lines, expected = cases[args.case]
-    inputs = os.path.join(os.path.dirname(os.path.abspath(args.cases)), "..", "inputs")
+    common = os.path.join(os.path.dirname(os.path.abspath(args.cases)), "..", "..", "cases", "common")
     with tempfile.TemporaryDirectory() as work:
         script = os.path.join(work, "in.bad")
         with open(script, "w") as f:
-            f.write(BASE.format(inputs=os.path.abspath(inputs)) + "\n".join(lines) + "\nrun 10\n")
+            f.write(BASE.format(common=os.path.abspath(common)) + "\n".join(lines) + "\nrun 10\n")
         try:
             result = subprocess.run([os.path.abspath(args.binary), "-in", script, "-log", "none"],
                                     cwd=work, capture_output=True, text=True, errors="replace", timeout=60)

@@ -1,0 +1,229 @@
+#!/bin/bash
+# Coupled conventional fluidized bed (FB) driver, used by cases/fb-paper/Allrun: the paper's FB
+# comparison (same particles, DEM and CFD settings as the RFB, 1 G, u0 = 1.8 u_mf).
+#   1. settle (DEM only, when no --restart is given and no matching settled bed exists): the
+#      ordered lattice of cases/fb-paper/make_initial_bed.py falls under gravity
+#      (cases/fb-paper/DEM/in.settle) -> bed_settled.restart, run_info.txt (depth, periodic, N,
+#      height, settled bed height)
+#   2. coupled: copies the template cases/common/fb_cfd into a run folder, fills in
+#      couplingProperties, makes the box mesh (fb_mesh.py), runs cfdDemFoam (serial or mpirun
+#      -parallel), converts to VTK and plots (cases/fb-paper/plot_fb.py).
+set -euo pipefail
+
+COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+ROOT="$(cd "$COMMON/../.." && pwd)"
+FBDIR="$ROOT/cases/fb-paper"
+BIN="$ROOT/build/bin"
+PYTHON=/usr/bin/python3
+export WM_PROJECT_DIR=/usr/share/openfoam
+
+usage() {
+    cat <<USAGE
+Usage: Allrun [options]
+  --reduced          thin periodic slice in y (--slice-depth, about 3500 particles), a few minutes
+  --full             the paper's box: 30000 particles, depth 0.051 m, covers (default)
+  --umf-multiple M   superficial gas velocity u0 = M u_mf(1 G) (default 1.8, the paper's)
+  --end T            coupled simulated time in s (default: reduced 1.0, full 5.0)
+  --np N             MPI ranks for the settle and the coupled run (default 1)
+  --model A|B        gas model (default A, the paper's)
+  --inviscid         the paper's inviscid gas (default: viscous, laminar air)
+  --voidage centre|divided   (default centre, the paper's)
+  --steps N          DEM steps per CFD step (default 10)
+  --restart FILE     settled DEM bed with run_info.txt next to it (default:
+                     cases/fb-paper/run/settle-<variant>/bed_settled.restart, made when missing
+                     or when its depth, height or settle time differ from the options)
+  --settle T         settle time of the DEM-only step in s (default 1.0)
+  --settle-only      stop after the settle step
+  --height H         box height (gas outlet, DEM lid) in m (default 0.25)
+  --slice-depth D    depth of the reduced slice in m (default 0.006 = 3 d)
+  --cell C           target CFD cell size in m (default 0.005, the paper's; n = round(L / C))
+  --cone-height H    spray cone height in m: apex H above the settled bed surface, pointing
+                     down to it (default 0.048, the RFB's cone)
+  --half-angle DEG   spray cone half-angle (default 30)
+  --write T          field write interval in s (default: reduced 0.02, full 0.05)
+  --dump-every N     DEM steps between particle dumps (default: reduced 2000, full 6000)
+  --run-dir DIR      output folder (default run/<variant>-<M>umf inside the case)
+  -h, --help         this text
+USAGE
+}
+die() { echo "Allrun: error: $*" >&2; exit 2; }
+need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
+number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$|^[.][0-9]+([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
+positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
+integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
+
+caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart=""
+settle=1.0 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 coneHeight=0.048 halfAngle=30
+write="" dumpEvery="" runDir=""
+while [[ $# -gt 0 ]]; do
+    case "$1" in
+        --case) need "$@"; caseDir="$2"; shift 2 ;;
+        --reduced) variant=reduced; shift ;;
+        --full) variant=full; shift ;;
+        --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
+        --end) need "$@"; end="$2"; shift 2 ;;
+        --np) need "$@"; np="$2"; shift 2 ;;
+        --model) need "$@"; model="$2"; shift 2 ;;
+        --inviscid) viscous=false; shift ;;
+        --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --steps) need "$@"; steps="$2"; shift 2 ;;
+        --restart) need "$@"; restart="$2"; shift 2 ;;
+        --settle) need "$@"; settle="$2"; shift 2 ;;
+        --settle-only) settleOnly=1; shift ;;
+        --height) need "$@"; height="$2"; heightSet=1; shift 2 ;;
+        --slice-depth) need "$@"; sliceDepth="$2"; shift 2 ;;
+        --cell) need "$@"; cell="$2"; shift 2 ;;
+        --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
+        --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
+        --write) need "$@"; write="$2"; shift 2 ;;
+        --dump-every) need "$@"; dumpEvery="$2"; shift 2 ;;
+        --run-dir) need "$@"; runDir="$2"; shift 2 ;;
+        -h|--help) usage; exit 0 ;;
+        *) usage >&2; die "unknown option '$1'" ;;
+    esac
+done
+[[ -n "$caseDir" ]] || die "--case is required"
+positive --umf-multiple "$multiple"; integer --np "$np"; integer --steps "$steps"
+positive --settle "$settle"; positive --height "$height"; positive --slice-depth "$sliceDepth"
+positive --cell "$cell"; positive --cone-height "$coneHeight"; number --half-angle "$halfAngle"
+awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
+[[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
+[[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
+[[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=5.0; }
+positive --end "$end"
+[[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }
+positive --write "$write"
+write=$("$PYTHON" -c "print(min(float('$write'), float('$end')))")  # at least the last time is written
+[[ -z "$dumpEvery" ]] && { [[ "$variant" == reduced ]] && dumpEvery=2000 || dumpEvery=6000; }
+integer --dump-every "$dumpEvery"
+for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf" "$BIN/liggghts-rfb"; do
+    [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh (or cmake --build build)"
+done
+for tool in blockMesh foamToVTK; do command -v "$tool" >/dev/null || die "$tool (OpenFOAM) not on PATH"; done
+"$PYTHON" -c "import numpy, matplotlib" 2>/dev/null || die "$PYTHON cannot import numpy and matplotlib"
+launch=()
+if [[ "$np" -gt 1 ]]; then
+    command -v mpirun >/dev/null || die "--np $np needs mpirun (openmpi-bin)"
+    for tool in decomposePar reconstructPar; do command -v "$tool" >/dev/null || die "$tool (OpenFOAM) not on PATH"; done
+    launch=(mpirun --allow-run-as-root -np "$np"); [[ "$np" -gt 2 ]] && launch+=(--oversubscribe)
+fi
+dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
+if [[ "$variant" == full ]]; then
+    depth=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(p.read()['depth0'])"); periodic=0
+else depth="$sliceDepth"; periodic=1; fi
+
+key() { sed -n "s/^$1=//p" "$2" | tail -1; }
+same() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 == b + 0) }'; }
+
+# ---- 1. settle (DEM only)
+if [[ -z "$restart" ]]; then
+    settleDir="$caseDir/run/settle-$variant"
+    restart="$settleDir/bed_settled.restart"
+    info="$settleDir/run_info.txt"
+    if [[ -f "$restart" && -f "$info" ]] && same "$(key depth "$info")" "$depth" && same "$(key height "$info")" "$height" \
+        && same "$(key settle "$info")" "$settle" && [[ -n "$(key bed_height "$info")" ]]; then
+        echo "Allrun: using the settled bed $restart"
+    else
+        mkdir -p "$settleDir"; settleDir="$(cd "$settleDir" && pwd)"
+        rm -f "$settleDir"/{bed_initial.data,bed_initial.json,bed_settled.restart,bed_settled.dump,log.liggghts,screen.txt,run_info.txt,profile.csv,settle.png}
+        geo=(--depth "$depth" --height "$height"); [[ "$periodic" == 1 ]] && geo+=(--periodic)
+        "$PYTHON" "$FBDIR/make_initial_bed.py" --out "$settleDir/bed_initial.data" "${geo[@]}"
+        N=$("$PYTHON" -c "import json; print(json.load(open('$settleDir/bed_initial.json'))['N'])")
+        printf "variant=%s\ndepth=%s\nperiodic=%s\nheight=%s\nsettle=%s\nnp=%s\n" \
+            "$variant" "$depth" "$periodic" "$height" "$settle" "$np" > "$settleDir/run_info.txt"
+        echo "Allrun: settling $N particles under gravity for $settle s ($variant, depth $depth m, np $np) -> $settleDir"
+        start=$(date +%s.%N)
+        "${launch[@]}" "$BIN/liggghts-rfb" -in "$FBDIR/DEM/in.settle" -log "$settleDir/log.liggghts" \
+            -var settle "$settle" -var depth "$depth" -var height "$height" -var periodic "$periodic" \
+            -var data "$settleDir/bed_initial.data" -var out "$settleDir" -var fbDir "$FBDIR" -var commonDir "$COMMON" \
+            > "$settleDir/screen.txt" 2>&1 || die "LIGGGHTS settle failed (see $settleDir/log.liggghts, screen.txt)"
+        wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
+        echo "wall_total_s=$wall" >> "$settleDir/run_info.txt"
+        "$PYTHON" "$FBDIR/settle_post.py" "$settleDir" || die "settle post-processing failed"
+        echo "Allrun: settle took $wall s"
+    fi
+fi
+[[ -f "$restart" ]] || die "settled DEM bed $restart not found"
+restart="$(cd "$(dirname "$restart")" && pwd)/$(basename "$restart")"
+info="$(dirname "$restart")/run_info.txt"
+[[ -f "$info" ]] || die "$info (depth, periodic, N, height, bed height of the settled bed) not found next to the restart"
+[[ "$settleOnly" == 1 ]] && { echo "Allrun: --settle-only: done ($info)"; exit 0; }
+depth=$(key depth "$info"); periodic=$(key periodic "$info"); rheight=$(key height "$info")
+bedHeight=$(key bed_height "$info"); N=$(key N "$info"); settleT=$(key settle "$info")
+[[ -n "$depth" && -n "$periodic" && -n "$rheight" && -n "$bedHeight" && -n "$N" ]] ||
+    die "$info lacks one of depth= periodic= height= bed_height= N="
+[[ "$heightSet" == 1 ]] && ! same "$height" "$rheight" && die "--height $height differs from the restart's box height $rheight"
+height="$rheight"
+[[ "$periodic" == 1 ]] && rvariant=reduced || rvariant=full
+[[ "$rvariant" == "$variant" ]] || echo "Allrun: note: the restart is a $rvariant bed (periodic=$periodic): running it as such"
+variant="$rvariant"
+
+umfOut=$("$BIN/rfb-umf" --G 1 --multiple "$multiple")
+u0=$(sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p' <<< "$umfOut")
+umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
+[[ -n "$u0" && -n "$umf" ]] || die "rfb-umf gave no u0 / u_mf"
+
+# ---- 2. coupled run
+[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
+mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
+rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
+       "$runDir"/{log.*,screen.liggghts,mesh.json,run_info.txt,summary.txt,summary.json,*.png}
+cp -r "$COMMON/fb_cfd/"{0,constant,system,DEM} "$runDir/"
+fill() {  # fill FILE: replace the @NAME@ placeholders
+    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FBDIR@|$FBDIR|" \
+        -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
+        -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
+        -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|" \
+        -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+}
+fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
+fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
+for f in system/decomposeParDict 0/U; do fill "$runDir/$f" > "$runDir/$f.tmp" && mv "$runDir/$f.tmp" "$runDir/$f"; done
+rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
+mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
+cat > "$runDir/run_info.txt" <<EOF
+variant=$variant
+N=$N
+depth=$depth
+periodic=$periodic
+height=$height
+bed_height=$bedHeight
+settle=$settleT
+restart=$restart
+umf=$umf
+u0=$u0
+multiple=$multiple
+end=$end
+np=$np
+model=$model
+viscous=$viscous
+voidage=$voidage
+steps=$steps
+dt=$dt
+cone_height=$coneHeight
+half_angle=$halfAngle
+EOF
+
+meshArgs=(--depth "$depth" --height "$height" --cell "$cell"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)
+"$PYTHON" "$COMMON/fb_mesh.py" "$runDir" "${meshArgs[@]}"
+blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+
+echo "Allrun: $variant FB, $N particles, 1 G, u0 = $u0 m/s = $multiple u_mf (u_mf $umf m/s), model $model," \
+     "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
+start=$(date +%s.%N)
+if [[ "$np" -gt 1 ]]; then
+    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"
+    "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel \
+        2>&1 | tee "$runDir/log.cfdDemFoam" | grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
+    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed"
+else
+    "$BIN/cfdDemFoam" -case "$runDir" 2>&1 | tee "$runDir/log.cfdDemFoam" | \
+        grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+fi
+grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
+wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
+echo "wall_coupled_s=$wall" >> "$runDir/run_info.txt"
+echo "Allrun: cfdDemFoam took $wall s"
+foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
+"$PYTHON" "$FBDIR/plot_fb.py" "$runDir" || die "plotting failed"
