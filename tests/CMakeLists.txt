@@ -21,3 +21,9 @@ foreach(np 1 2)
     COMMAND ${MPIRUN_EXECUTABLE} --allow-run-as-root -np ${np} $<TARGET_FILE:rfbMpiUnitTests>)
   set_tests_properties(particle_router_and_voidage_np${np} PROPERTIES LABELS unit PROCESSORS ${np})
 endforeach()
+
+# Slow validation (not in CI): frame equivalence of the reduced DEM bed, rotating vs lab frame,
+# radial solid-fraction profile and inner bed radius within 2 % (a few minutes per frame).
+add_test(NAME rfb_dem_lab_and_rotating_frames_agree
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_dem_frame_equivalence.py)
+set_tests_properties(rfb_dem_lab_and_rotating_frames_agree PROPERTIES LABELS validation TIMEOUT 3600)

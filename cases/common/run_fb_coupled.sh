@@ -23,7 +23,7 @@ Usage: Allrun [options]
   --reduced          thin periodic slice in y (--slice-depth, about 3500 particles), a few minutes
   --full             the paper's box: 30000 particles, depth 0.051 m, covers (default)
   --umf-multiple M   superficial gas velocity u0 = M u_mf(1 G) (default 1.8, the paper's)
-  --end T            coupled simulated time in s (default: reduced 1.0, full 5.0)
+  --end T            coupled simulated time in s (default: reduced 2.0, full 5.0)
   --np N             MPI ranks for the settle and the coupled run (default 1)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
@@ -32,11 +32,13 @@ Usage: Allrun [options]
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
                      cases/fb-paper/run/settle-<variant>/bed_settled.restart, made when missing
                      or when its depth, height or settle time differ from the options)
-  --settle T         settle time of the DEM-only step in s (default 1.0)
+  --settle T         settle time of the DEM-only step in s (default 0.5)
   --settle-only      stop after the settle step
   --height H         box height (gas outlet, DEM lid) in m (default 0.25)
   --slice-depth D    depth of the reduced slice in m (default 0.006 = 3 d)
   --cell C           target CFD cell size in m (default 0.005, the paper's; n = round(L / C))
+  --plenum N         particle-free cell rows of the gas mesh below the distributor plate z = 0
+                     (default 0: the inlet is the plate)
   --cone-height H    spray cone height in m: apex H above the settled bed surface, pointing
                      down to it (default 0.048, the RFB's cone)
   --half-angle DEG   spray cone half-angle (default 30)
@@ -53,7 +55,7 @@ positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$
 integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart=""
-settle=1.0 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 coneHeight=0.048 halfAngle=30
+settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
 write="" dumpEvery="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -73,6 +75,7 @@ while [[ $# -gt 0 ]]; do
         --height) need "$@"; height="$2"; heightSet=1; shift 2 ;;
         --slice-depth) need "$@"; sliceDepth="$2"; shift 2 ;;
         --cell) need "$@"; cell="$2"; shift 2 ;;
+        --plenum) need "$@"; plenum="$2"; shift 2 ;;
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
         --write) need "$@"; write="$2"; shift 2 ;;
@@ -85,11 +88,12 @@ done
 [[ -n "$caseDir" ]] || die "--case is required"
 positive --umf-multiple "$multiple"; integer --np "$np"; integer --steps "$steps"
 positive --settle "$settle"; positive --height "$height"; positive --slice-depth "$sliceDepth"
-positive --cell "$cell"; positive --cone-height "$coneHeight"; number --half-angle "$halfAngle"
+positive --cell "$cell"; [[ "$plenum" =~ ^[0-9]+$ ]] || die "--plenum expects a non-negative integer, got '$plenum'"
+positive --cone-height "$coneHeight"; number --half-angle "$halfAngle"
 awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
-[[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=5.0; }
+[[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=2.0 || end=5.0; }
 positive --end "$end"
 [[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }
 positive --write "$write"
@@ -202,9 +206,10 @@ steps=$steps
 dt=$dt
 cone_height=$coneHeight
 half_angle=$halfAngle
+plenum=$plenum
 EOF
 
-meshArgs=(--depth "$depth" --height "$height" --cell "$cell"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)
+meshArgs=(--depth "$depth" --height "$height" --cell "$cell" --plenum "$plenum"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)
 "$PYTHON" "$COMMON/fb_mesh.py" "$runDir" "${meshArgs[@]}"
 blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
 

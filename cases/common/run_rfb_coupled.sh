@@ -23,7 +23,9 @@ Usage: Allrun [options]
   --voidage centre|divided   (default centre, the paper's)
   --steps N          DEM steps per CFD step (default 10)
   --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
-  --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-rotating/bed_spunup.restart,
+  --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
+                     gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
+  --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>/bed_spunup.restart,
                      made by cases/rfb-dem/Allrun when missing)
   --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf inside the case)
   -h, --help         this text
@@ -33,7 +35,7 @@ die() { echo "Allrun: error: $*" >&2; exit 2; }
 need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
 number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
 
-filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -47,6 +49,7 @@ while [[ $# -gt 0 ]]; do
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --filter) need "$@"; filter="$2"; shift 2 ;;
+        --frame) need "$@"; frame="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --run-dir) need "$@"; runDir="$2"; shift 2 ;;
         -h|--help) usage; exit 0 ;;
@@ -56,6 +59,7 @@ done
 [[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
 [[ -n "$caseDir" ]] || die "--case is required"
 number --filter "$filter"; number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
+[[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
@@ -64,11 +68,11 @@ write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last tim
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
 
 if [[ -z "$restart" ]]; then
-    restart="$ROOT/cases/rfb-dem/run/$variant-rotating/bed_spunup.restart"
+    restart="$ROOT/cases/rfb-dem/run/$variant-$frame/bed_spunup.restart"
     if [[ ! -f "$restart" ]]; then
         echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only)"
-        if [[ "$variant" == full ]]; then "$ROOT/cases/rfb-dem/Allrun" --full --coat 0 --np "$np"
-        else "$ROOT/cases/rfb-dem/Allrun" --coat 0 --np "$np"; fi
+        if [[ "$variant" == full ]]; then "$ROOT/cases/rfb-dem/Allrun" --full --frame "$frame" --coat 0 --np "$np"
+        else "$ROOT/cases/rfb-dem/Allrun" --frame "$frame" --coat 0 --np "$np"; fi
     fi
 fi
 [[ -f "$restart" ]] || die "spun-up DEM bed $restart not found"
@@ -83,12 +87,14 @@ dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params
 u0=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" | sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p')
 [[ -n "$u0" ]] || die "rfb-umf gave no u0"
 
-[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf"
+labFrame=0 gasOmega=$omega
+[[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
+[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf-$frame"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*}
 cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
-    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
+    sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|;" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
@@ -99,11 +105,13 @@ fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" &
 rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
 mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
 
+demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
+"$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"
 meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
 "$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
 blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
 
-echo "Allrun: $variant RFB, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
+echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
      "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
 start=$(date +%s)
 if [[ "$np" -gt 1 ]]; then

@@ -168,7 +168,7 @@ def main():
     nc = nx * ny * nz
     zc = mesh["z"][0] + (np.arange(nz) + 0.5) * (mesh["z"][1] - mesh["z"][0]) / nz
     kz = np.repeat(np.arange(nz), nx * ny)  # x fastest, then y, then z (one block)
-    bed = zc[kz] < Hbed
+    bed = (zc[kz] > 0.0) & (zc[kz] < Hbed)  # above the plate (a plenum lies below z = 0)
     times = []
     for name in os.listdir(run):
         try:
@@ -243,7 +243,7 @@ def main():
         for j, k in enumerate(pick):
             im = axs[0, j].imshow(maps[k], origin="lower", extent=extent, vmin=0.35, vmax=1.0, cmap="viridis",
                                   aspect="equal")
-            axs[0, j].set_ylim(0, zshow)
+            axs[0, j].set_ylim(extent[2], zshow)
             axs[0, j].set_title("t = %.3f s" % vt[k], fontsize=9)
             axs[0, j].set_xlabel("x (mm)")
         axs[0, 0].set_ylabel("z (mm)")
