@@ -46,13 +46,13 @@ void MomentumExchange::computeCoefficients(const std::vector<ExchangeParticle>& 
     cellMomentum_.assign(cellCount, Vector3{});
     for (size_t j = 0; j < particles.size(); ++j) {
         const ExchangeParticle& p = particles[j];
-        const DragInput in{voidage[p.cell], norm(fluidVelocity[p.cell] - p.velocity), p.diameter, fluidDensity_,
-                           viscosity_};
+        const DragInput in{voidage[p.cell], norm(fluidVelocity[p.cell] + p.fluidOffset - p.velocity), p.diameter,
+                           fluidDensity_, viscosity_};
         double k = law_(in);
         if (voidageExponent_ != 0.0) k *= std::pow(in.voidage, voidageExponent_);
         particleCoefficient_[j] = k;
         cellCoefficient_[p.cell] += k;
-        cellMomentum_[p.cell] += p.velocity * k;
+        cellMomentum_[p.cell] += (p.velocity - p.fluidOffset) * k;
     }
 }
 
@@ -61,7 +61,8 @@ std::vector<Vector3> MomentumExchange::particleForces(const std::vector<Exchange
 {
     std::vector<Vector3> forces(particles.size());
     for (size_t j = 0; j < particles.size(); ++j)
-        forces[j] = (fluidVelocity[particles[j].cell] - particles[j].velocity) * particleCoefficient_[j];
+        forces[j] = (fluidVelocity[particles[j].cell] + particles[j].fluidOffset - particles[j].velocity) *
+                    particleCoefficient_[j];
     return forces;
 }
 

@@ -25,6 +25,10 @@ struct ExchangeParticle {
     int cell;           // local cell index
     Vector3 velocity;   // m/s
     double diameter;    // m
+    // Gas velocity at the particle minus its cell's value, from the previous gas field
+    // (zero: the paper's cell value). Lagged, so that the gas can take the same offset
+    // explicitly and the exchange stays balanced to round-off.
+    Vector3 fluidOffset;
 };
 
 class MomentumExchange {
@@ -38,12 +42,12 @@ public:
     void computeCoefficients(const std::vector<ExchangeParticle>& particles, const std::vector<double>& voidage,
                              const std::vector<Vector3>& fluidVelocity, int cellCount);
 
-    // Per cell: sum K_j (kg/s) and sum K_j V_j (kg m/s^2).
+    // Per cell: sum K_j (kg/s) and sum K_j (V_j - offset_j) (kg m/s^2).
     const std::vector<double>& cellCoefficient() const { return cellCoefficient_; }
     const std::vector<Vector3>& cellMomentum() const { return cellMomentum_; }
     const std::vector<double>& particleCoefficient() const { return particleCoefficient_; }
 
-    // F_j = K_j (U_cell - V_j) with the gas velocity after the solve.
+    // F_j = K_j (U_cell + offset_j - V_j) with the gas velocity after the solve.
     std::vector<Vector3> particleForces(const std::vector<ExchangeParticle>& particles,
                                         const std::vector<Vector3>& fluidVelocity) const;
 

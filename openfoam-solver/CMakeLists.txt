@@ -17,18 +17,27 @@ set_tests_properties(openfoam_probe_reads_blockmesh_case_and_matches_library PRO
 
 # Packed bed of frozen particles: pressure gradient against Ergun (2 %), solid volume and
 # exchanged drag conserved to round-off; both models, both voidage methods, 1 and 2 ranks.
-foreach(variant "A;centre;1" "B;divided;1" "A;divided;2")
+foreach(variant "A;centre;1;cell" "B;divided;1;interpolated" "A;divided;2;interpolated")
   list(GET variant 0 model)
   list(GET variant 1 method)
   list(GET variant 2 np)
-  add_test(NAME packed_bed_pressure_drop_matches_ergun_model${model}_${method}_np${np}
+  list(GET variant 3 fluid)
+  add_test(NAME packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_bed_ergun.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
             --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
-            --model ${model} --voidage-method ${method} --np ${np})
-  set_tests_properties(packed_bed_pressure_drop_matches_ergun_model${model}_${method}_np${np} PROPERTIES
+            --model ${model} --voidage-method ${method} --fluid-velocity ${fluid} --np ${np})
+  set_tests_properties(packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np} PROPERTIES
     LABELS integration PROCESSORS ${np})
 endforeach()
+
+# The same bed frozen from a LIGGGHTS restart file (frozenCoeffs/restart).
+add_test(NAME packed_bed_frozen_from_liggghts_restart_matches_ergun
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_bed_ergun.py
+          --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+          --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
+          --restart-from $<TARGET_FILE:liggghts-rfb>)
+set_tests_properties(packed_bed_frozen_from_liggghts_restart_matches_ergun PROPERTIES LABELS integration)
 
 # The reduced coupled RFB case, short, serial and on two ranks: it must stay bounded.
 foreach(np 1 2)

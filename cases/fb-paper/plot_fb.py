@@ -143,16 +143,22 @@ def main():
             ax.plot(tc, cv, "b-", label="Cv (eq. 19)")
             ax.set_xlabel("coating time (s)")
             ax.set_ylabel("Cv of C_m", color="b")
-            ax.set_ylim(bottom=0)
+            settled = cv[tc >= 0.1 * tc[-1]]
+            ax.set_ylim(0, 1.3 * float(settled.max()) if settled.size else None)
             ax2 = ax.twinx()
             ax2.plot(tc, unc, "r--", label="never coated")
             ax2.set_ylabel("fraction never coated", color="r")
             ax2.set_ylim(0, 1)
-            ax.set_title("FB %s: paper Fig. 13 (FB Cv stays far above the RFB's)" % info["variant"], fontsize=10)
+            ax.set_title("FB %s, u0 = %s u_mf: Cv of the coating mass (cf. paper Fig. 13)" % (info["variant"], info["multiple"]), fontsize=10)
             fig.tight_layout()
             fig.savefig(os.path.join(run, "coating_cv.png"), dpi=120)
             plt.close(fig)
             last = data[-1]
+            # time spent outside the zone per entry: (N T - total residence) / entries; unlike the
+            # fix's mean circulation time (exits followed by an entry within the run) it counts the
+            # particles still away at the end and the first wait, so it is not cut off by T
+            outside = (N * tc[-1] - float(last["meanCoating"]) * N * dt) / max(float(last["entries"]), 1.0)
+            S["outside_time_per_entry_s"] = outside
             S.update({"coating_time_s": float(tc[-1]), "final_Cv": float(last["Cv"]),
                       "final_mean_Cm": float(last["meanCoating"]),
                       "never_coated": float(last["uncoatedFraction"]),
@@ -161,7 +167,9 @@ def main():
             lines += ["coating after %.3f s: Cv %.4g, mean C_m %.4g DEM steps, never coated %.4f, "
                       "mean circulation time %.4g s (%d entries; paper FB 2.43 s, RFB 10 G 0.68 s)"
                       % (tc[-1], float(last["Cv"]), float(last["meanCoating"]), float(last["uncoatedFraction"]),
-                         float(last["meanCirculationTime"]), int(float(last["entries"])))]
+                         float(last["meanCirculationTime"]), int(float(last["entries"]))),
+                      "time outside the zone per entry (N T - residence) / entries: %.3f s (not cut off by the run length)"
+                      % outside]
 
     # ---- voidage of the bed region at the write times
     nx, ny, nz = mesh["nx"], mesh["ny"], mesh["nz"]
@@ -247,7 +255,7 @@ def main():
             axs[0, j].set_title("t = %.3f s" % vt[k], fontsize=9)
             axs[0, j].set_xlabel("x (mm)")
         axs[0, 0].set_ylabel("z (mm)")
-        fig.colorbar(im, ax=axs[0, -1], label="voidage")
+        fig.colorbar(im, ax=axs.ravel().tolist(), label="voidage", shrink=0.8)
         fig.suptitle("FB %s: voidage, mid-depth cell row" % info["variant"], fontsize=10)
         fig.savefig(os.path.join(run, "voidage_maps.png"), dpi=110)
         plt.close(fig)

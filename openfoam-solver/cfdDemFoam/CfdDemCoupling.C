@@ -10,6 +10,7 @@
 #include "ParticleRouter.h"
 #include "StructuredGrid.h"
 #include "Voidage.h"
+#include "interpolationCellPoint.H"
 
 namespace
 {
@@ -58,6 +59,7 @@ CfdDemCoupling::CfdDemCoupling
     rho_(fluidDensity),
     modelA_(modelA),
     voidageMethod_(dict.lookupOrDefault<word>("voidageMethod", "centre")),
+    interpolateFluid_(false),
     minVoidage_(dict.lookupOrDefault<scalar>("minVoidage", 0.0)),
     demStepsPerCfdStep_(0),
     demTimeStep_(-1),
@@ -77,6 +79,13 @@ CfdDemCoupling::CfdDemCoupling
             << "voidageMethod " << voidageMethod_ << " is unknown; valid: centre divided"
             << exit(FatalIOError);
     }
+    const word fluidVelocity(dict.lookupOrDefault<word>("fluidVelocity", "cell"));
+    if (fluidVelocity != "cell" && fluidVelocity != "interpolated")
+    {
+        FatalIOErrorInFunction(dict)
+            << "fluidVelocity " << fluidVelocity << " is unknown; valid: cell interpolated" << exit(FatalIOError);
+    }
+    interpolateFluid_ = fluidVelocity == "interpolated";
     if (minVoidage_ < 0 || minVoidage_ >= 1)
     {
         FatalIOErrorInFunction(dict)
@@ -100,7 +109,15 @@ CfdDemCoupling::CfdDemCoupling
     const word source(dict.get<word>("particles"));
     if (source == "frozen")
     {
-        readFrozen(dict.subDict("frozenCoeffs").get<fileName>("file").expand());
+        const dictionary& coeffs = dict.subDict("frozenCoeffs");
+        if (coeffs.found("restart"))
+        {
+            readFrozenRestart(coeffs.get<fileName>("restart").expand(), mesh.time().path());
+        }
+        else
+        {
+            readFrozen(coeffs.get<fileName>("file").expand());
+        }
     }
     else if (source == "liggghts")
     {
@@ -341,6 +358,42 @@ void CfdDemCoupling::readFrozen(const fileName& file)
     Info<< "cfdDemFoam: " << index << " frozen particles from " << file << endl;
 }
 
+void CfdDemCoupling::readFrozenRestart(const fileName& restart, const fileName& caseDir)
+{
+    // The particles of a LIGGGHTS restart file, read once by a LIGGGHTS instance that never
+    // steps: positions and diameters of the bed, velocities set to zero.
+    if (!isFile(restart))
+    {
+        FatalErrorInFunction << "frozenCoeffs/restart " << restart << " not found" << exit(FatalError);
+    }
+    const fileName script(caseDir/"frozen_restart.liggghts");
+    if (Pstream::master())
+    {
+        OFstream os(script);
+        os  << "atom_style granular\natom_modify map array\ncommunicate single vel yes\nnewton off\n"
+            << "read_restart " << restart.c_str() << "\n";
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    rfb::LiggghtsHost host(MPI_COMM_WORLD, script, {}, caseDir/"log.frozen_restart", caseDir/"screen.frozen_restart");
+    host.particles(state_);
+    for (size_t i = 0; i < state_.size()/7; ++i) state_[7*i + 3] = state_[7*i + 4] = state_[7*i + 5] = 0.0;
+    globalParticles_ = host.globalCount();
+    Info<< "cfdDemFoam: " << globalParticles_ << " frozen particles from the restart " << restart << endl;
+}
+
+std::vector<rfb::ExchangeParticle> CfdDemCoupling::exchangeParticles() const
+{
+    std::vector<rfb::ExchangeParticle> particles(received_.size());
+    forAll(received_, k)
+    {
+        particles[k].cell = received_[k].cell;
+        particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
+        particles[k].diameter = received_[k].d;
+        particles[k].fluidOffset = offsets_.empty() ? rfb::Vector3() : offsets_[k];
+    }
+    return particles;
+}
+
 void CfdDemCoupling::locateAndRoute(const volVectorField& U)
 {
     const label n = state_.size()/7;
@@ -360,7 +413,7 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
         particleVolume += volume;
         if (cell < 0) { ++outside; outsideVolume += volume; continue; }
         routedIndex_[i] = routed++;
-        records.insert(records.end(), {double(cell), s[3], s[4], s[5], s[6]});
+        records.insert(records.end(), {double(cell), s[3], s[4], s[5], s[6], s[0], s[1], s[2]});
         destinations.push_back(ownerOfStructured_[cell]);
         if (!divided)
         {
@@ -380,14 +433,30 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
     particleVolume_ = returnReduce(particleVolume, sumOp<scalar>());
     outsideVolume_ = returnReduce(outsideVolume, sumOp<scalar>());
 
-    const std::vector<double> got = router_->send(records, 5, destinations);
+    const int width = 8;
+    const std::vector<double> got = router_->send(records, width, destinations);
     received_.resize(router_->receivedCount());
     for (int k = 0; k < router_->receivedCount(); ++k)
     {
         Received& r = received_[k];
-        r.cell = localCellOfStructured_[int(got[5*k])];
-        r.v[0] = got[5*k + 1]; r.v[1] = got[5*k + 2]; r.v[2] = got[5*k + 3];
-        r.d = got[5*k + 4];
+        const double* g = &got[width*k];
+        r.cell = localCellOfStructured_[int(g[0])];
+        r.v[0] = g[1]; r.v[1] = g[2]; r.v[2] = g[3];
+        r.d = g[4];
+        r.x[0] = g[5]; r.x[1] = g[6]; r.x[2] = g[7];
+    }
+    offsets_.clear();
+    if (interpolateFluid_)
+    {
+        // cell-point interpolation of the previous gas field at each particle, as an offset
+        // from its cell's value (see MomentumExchange: the gas takes it explicitly)
+        const interpolationCellPoint<vector> interpolate(U);
+        offsets_.resize(received_.size());
+        forAll(received_, k)
+        {
+            const point x(received_[k].x[0], received_[k].x[1], received_[k].x[2]);
+            offsets_[k] = toRfb(interpolate.interpolate(x, received_[k].cell) - U[received_[k].cell]);
+        }
     }
     const std::vector<double> gotParts = partRouter_->send(parts, 2, partDestinations);
     receivedCell_.resize(partRouter_->receivedCount());
@@ -397,7 +466,6 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
         receivedCell_[k] = localCellOfStructured_[int(gotParts[2*k])];
         receivedVolume_[k] = gotParts[2*k + 1];
     }
-    (void)U;
 }
 
 void CfdDemCoupling::evolve
@@ -440,13 +508,7 @@ void CfdDemCoupling::evolve
     }
 
     // Drag coefficients from the voidage and slip at the start of the step.
-    std::vector<rfb::ExchangeParticle> particles(received_.size());
-    forAll(received_, k)
-    {
-        particles[k].cell = received_[k].cell;
-        particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
-        particles[k].diameter = received_[k].d;
-    }
+    const std::vector<rfb::ExchangeParticle> particles(exchangeParticles());
     std::vector<double> epsCells(eps.begin(), eps.end());
     std::vector<rfb::Vector3> Ucells(mesh_.nCells());
     forAll(U, celli) Ucells[celli] = toRfb(U[celli]);
@@ -466,13 +528,7 @@ void CfdDemCoupling::evolve
 void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& p)
 {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<rfb::ExchangeParticle> particles(received_.size());
-    forAll(received_, k)
-    {
-        particles[k].cell = received_[k].cell;
-        particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
-        particles[k].diameter = received_[k].d;
-    }
+    const std::vector<rfb::ExchangeParticle> particles(exchangeParticles());
     std::vector<rfb::Vector3> Ucells(mesh_.nCells());
     forAll(U, celli) Ucells[celli] = toRfb(U[celli]);
     const std::vector<rfb::Vector3> drag = exchange_->particleForces(particles, Ucells);

@@ -25,6 +25,9 @@ Description
 #include <memory>
 #include <vector>
 
+#include "Vector3.h"
+#include "MomentumExchange.h"
+
 namespace rfb
 {
 class StructuredGrid;
@@ -78,12 +81,16 @@ public:
 private:
     void buildGrid(const dictionary& gridDict);
     void readFrozen(const fileName& file);
+    void readFrozenRestart(const fileName& restart, const fileName& caseDir);
+    std::vector<rfb::ExchangeParticle> exchangeParticles() const;
     void locateAndRoute(const volVectorField& U);
 
     const fvMesh& mesh_;
     scalar rho_;
     bool modelA_;
     word voidageMethod_;
+    bool interpolateFluid_;     // fluidVelocity interpolated (else the cell value, the paper's)
+    std::vector<rfb::Vector3> offsets_;
     scalar minVoidage_;
     std::unique_ptr<rfb::StructuredGrid> grid_;
     labelList localCellOfStructured_;
@@ -102,7 +109,7 @@ private:
     // CFD-side particles (received, owner order)
     std::vector<int> receivedCell_;
     std::vector<double> receivedVolume_;
-    struct Received { int cell; double v[3]; double d; };
+    struct Received { int cell; double v[3]; double d; double x[3]; };
     std::vector<Received> received_;
 
     label globalParticles_;

@@ -24,6 +24,10 @@ def main():
     parser.add_argument("--model", default="A")
     parser.add_argument("--voidage-method", default="centre")
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--fluid-velocity", default="cell")
+    parser.add_argument("--restart-from", default=None, metavar="LIGGGHTS",
+                        help="freeze the particles of a LIGGGHTS restart file written by this binary "
+                             "(frozenCoeffs/restart) instead of reading the particle file")
     args = parser.parse_args()
     env = dict(os.environ, WM_PROJECT_DIR=args.project_dir)
     with tempfile.TemporaryDirectory() as work:
@@ -31,8 +35,22 @@ def main():
         shutil.copytree(args.case, case)
         props = os.path.join(case, "constant", "couplingProperties")
         text = open(props).read().replace("model           A;", f"model           {args.model};")
-        text = text.replace("voidageMethod   centre;", f"voidageMethod   {args.voidage_method};")
+        text = text.replace("voidageMethod   centre;", f"voidageMethod   {args.voidage_method};\n"
+                                                       f"fluidVelocity   {args.fluid_velocity};")
         open(props, "w").write(text)
+        if args.restart_from:
+            # the same lattice, made by LIGGGHTS and frozen from its restart file
+            with open(os.path.join(case, "in.lattice"), "w") as f:
+                f.write("atom_style granular\natom_modify map array\nnewton off\ncommunicate single vel yes\n"
+                        "units si\nregion box block 0 0.02 0 0.02 0 0.1 units box\ncreate_box 1 box\n"
+                        "lattice sc 0.0025 origin 0.5 0.5 0.5\n"
+                        "region bed block 0 0.02 0 0.02 0.02 0.08 units box\ncreate_atoms 1 region bed\n"
+                        f"set group all diameter {D} density 1373\nwrite_restart {case}/bed.restart\n")
+            run([os.path.abspath(args.restart_from), "-in", os.path.join(case, "in.lattice"), "-log", "none",
+                 "-screen", os.path.join(case, "screen.lattice")], env, os.path.join(case, "log.lattice"))
+            text = open(props).read().replace('frozenCoeffs    { file "$FOAM_CASE/constant/particles.dat"; }',
+                                              'frozenCoeffs    { restart "$FOAM_CASE/bed.restart"; }')
+            open(props, "w").write(text)
         with open(os.path.join(case, "constant", "particles.dat"), "w") as f:
             f.write("# x y z d (m)\n")
             for i in range(8):
@@ -66,7 +84,7 @@ def main():
     error = abs(gradient - ergun) / ergun
     whole = abs(dp - 0.06 * ergun) / (0.06 * ergun)
     print(progress[-1] if progress else "(no progress line)")
-    print(f"model {args.model}, voidage {args.voidage_method}, np {args.np}: eps {eps:.4f}; inside the bed "
+    print(f"model {args.model}, voidage {args.voidage_method}, fluid velocity {args.fluid_velocity}, np {args.np}: eps {eps:.4f}; inside the bed "
           f"dP/L {gradient:.5g} Pa/m, Ergun {ergun:.5g} Pa/m, error {100 * error:.3f} %; inlet-outlet "
           f"{dp:.5g} Pa vs Ergun over 60 mm {0.06 * ergun:.5g} Pa ({100 * whole:.2f} %, the bed ends' jumps)")
     if error > 0.02:

@@ -78,6 +78,7 @@ TEST(MinimumFluidization, wen_yu_for_the_paper_particles)
 
 #include "MomentumExchange.h"
 
+// Half the particles carry an interpolation offset of the gas velocity: still balanced.
 TEST(MomentumExchange, particle_forces_balance_the_gas_to_round_off)
 {
     const rfb::DragLaw law = rfb::dragLawByName("ErgunWenYu");
@@ -89,7 +90,8 @@ TEST(MomentumExchange, particle_forces_balance_the_gas_to_round_off)
     auto uniform = [&seed]() { seed = seed * 1664525u + 1013904223u; return (seed >> 8) / 16777216.0; };
     const int cells = 50;
     for (int j = 0; j < 5000; ++j)
-        particles.push_back({int(uniform() * cells) % cells, {uniform() - 0.5, uniform(), -uniform()}, 2e-3});
+        particles.push_back({int(uniform() * cells) % cells, {uniform() - 0.5, uniform(), -uniform()}, 2e-3,
+                             j % 2 ? rfb::Vector3{0.1 * uniform(), -0.2 * uniform(), 0.0} : rfb::Vector3{}});
     std::vector<double> voidage(cells);
     std::vector<rfb::Vector3> before(cells), after(cells);
     for (int c = 0; c < cells; ++c) {
