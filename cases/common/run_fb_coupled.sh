@@ -30,9 +30,11 @@ Usage: Allrun [options]
   --voidage centre|divided   (default centre, the paper's)
   --steps N          DEM steps per CFD step (default 10)
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
-                     cases/fb-paper/run/settle-<variant>/bed_settled.restart, made when missing
-                     or when its depth, height or settle time differ from the options)
+                     bed_settled.restart of the settle folder, made when missing or when its
+                     depth, height or settle time differ from the options)
   --settle T         settle time of the DEM-only step in s (default 0.5)
+  --settle-dir DIR   folder of the settle step (default cases/fb-paper/run/settle-<variant>, with
+                     -T<settle>-H<height>-D<depth> appended when these are not the defaults)
   --settle-only      stop after the settle step
   --height H         box height (gas outlet, DEM lid) in m (default 0.25)
   --slice-depth D    depth of the reduced slice in m (default 0.006 = 3 d)
@@ -56,7 +58,7 @@ integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, g
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
-write="" dumpEvery="" runDir=""
+write="" dumpEvery="" runDir="" settleDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --case) need "$@"; caseDir="$2"; shift 2 ;;
@@ -72,6 +74,7 @@ while [[ $# -gt 0 ]]; do
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --settle) need "$@"; settle="$2"; shift 2 ;;
         --settle-only) settleOnly=1; shift ;;
+        --settle-dir) need "$@"; settleDir="$2"; shift 2 ;;
         --height) need "$@"; height="$2"; heightSet=1; shift 2 ;;
         --slice-depth) need "$@"; sliceDepth="$2"; shift 2 ;;
         --cell) need "$@"; cell="$2"; shift 2 ;;
@@ -121,7 +124,11 @@ same() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 == b + 0) }'; }
 
 # ---- 1. settle (DEM only)
 if [[ -z "$restart" ]]; then
-    settleDir="$caseDir/run/settle-$variant"
+    if [[ -z "$settleDir" ]]; then
+        settleDir="$caseDir/run/settle-$variant"
+        same "$settle" 0.5 && same "$height" 0.25 && { [[ "$variant" == full ]] || same "$depth" 0.006; } ||
+            settleDir+="-T$settle-H$height-D$depth"
+    fi
     restart="$settleDir/bed_settled.restart"
     info="$settleDir/run_info.txt"
     if [[ -f "$restart" && -f "$info" ]] && same "$(key depth "$info")" "$depth" && same "$(key height "$info")" "$height" \

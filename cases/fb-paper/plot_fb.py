@@ -114,13 +114,21 @@ def main():
     t = np.array([float(r[0]) for r in rows])
     dp = np.array([float(r[1]) for r in rows])
     late = t >= 0.5 * t[-1]
+    # running mean over 0.01 s: the raw drop jumps from step to step (a particle changing cell
+    # changes d(eps)/dt, and the incompressible gas answers at once)
+    nav = max(1, int(round(0.01 / max(float(np.median(np.diff(t))), 1e-12)))) if len(t) > 1 else 1
+    smooth = np.full(len(dp), np.nan)
+    if len(dp) >= nav:
+        smooth[nav // 2:nav // 2 + len(dp) - nav + 1] = np.convolve(dp, np.ones(nav) / nav, mode="valid")
+    S["dp_std_second_half_0.01s_mean_Pa"] = float(np.nanstd(smooth[late]))
     S.update({"dp_mean_second_half_Pa": float(dp[late].mean()), "dp_std_second_half_Pa": float(dp[late].std()),
               "dp_ratio": float(dp[late].mean() / weight)})
-    lines.append("pressure drop, second half (t >= %.3g s): mean %.1f Pa, std %.1f Pa; fully fluidized N m g / A = %.1f Pa "
-                 "(%.1f Pa less buoyancy); ratio %.3f" % (0.5 * t[-1], dp[late].mean(), dp[late].std(), weight, buoyant,
-                                                         dp[late].mean() / weight))
+    lines.append("pressure drop, second half (t >= %.3g s): mean %.1f Pa, std %.1f Pa (of its 0.01 s running mean %.1f Pa); "
+                 "fully fluidized N m g / A = %.1f Pa (%.1f Pa less buoyancy); ratio %.3f"
+                 % (0.5 * t[-1], dp[late].mean(), dp[late].std(), np.nanstd(smooth[late]), weight, buoyant, dp[late].mean() / weight))
     fig, ax = plt.subplots(figsize=(7, 4))
-    ax.plot(t, dp, lw=0.6, label="cfdDemFoam, inlet - outlet")
+    ax.plot(t, dp, lw=0.3, color="0.7", label="cfdDemFoam, inlet - outlet, every CFD step")
+    ax.plot(t, smooth, lw=1.0, color="C0", label="running mean over 0.01 s")
     ax.axhline(weight, color="k", ls="--", label="fully fluidized N m g / A = %.0f Pa" % weight)
     ax.set_xlabel("t (s, coupled)")
     ax.set_ylabel("pressure drop (Pa)")

@@ -72,6 +72,11 @@ int main(int argc, char *argv[])
     {
         ++runTime;
 
+        if (distributorPatch >= 0 && distributorRamp > 0)
+        {
+            U.boundaryFieldRef()[distributorPatch] == min(runTime.value()/distributorRamp, 1.0)*distributorInflow;
+        }
+
         particles.evolve(voidage, Ksl, Us, U);
         voidagef = fvc::interpolate(voidage);
         phiEps = voidagef*phi;

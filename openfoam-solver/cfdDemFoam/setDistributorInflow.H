@@ -3,6 +3,11 @@
 // tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
 // distributor. In the rotating frame the lab velocity is seen minus omega x r. The patch
 // voidage must be 1 (particle-free plenum), so interstitial = superficial there.
+// rampTime T (s, optional): u0 grows linearly from 0 over T, as an operator opens the valve,
+// instead of hitting the packed bed at once (a sudden start lifts the bed as a plug).
+label distributorPatch = -1;
+vectorField distributorInflow;
+scalar distributorRamp = 0;
 if (couplingProperties.found("distributor"))
 {
     const dictionary& dist = couplingProperties.subDict("distributor");
@@ -38,7 +43,16 @@ if (couplingProperties.found("distributor"))
         if (swirl == "vessel") lab += (omega.value() ^ r);
         inflow[facei] = lab - (omega.value() ^ r);  // frame velocity (omega 0: lab)
     }
-    U.boundaryFieldRef()[patchi] == inflow;
+    distributorPatch = patchi;
+    distributorInflow = inflow;
+    distributorRamp = dist.lookupOrDefault<scalar>("rampTime", 0);
+    if (distributorRamp < 0)
+    {
+        FatalIOErrorInFunction(dist) << "rampTime must be >= 0" << exit(FatalIOError);
+    }
+    const scalar share = distributorRamp > 0 ? min(runTime.value()/distributorRamp, 1.0) : 1.0;
+    U.boundaryFieldRef()[patchi] == share*inflow;
     Info<< "cfdDemFoam: distributor " << patchName << ": u0 = " << u0 << " m/s inward, swirl " << swirl
-        << (rotating ? ", seen from the rotating frame" : "") << endl;
+        << (rotating ? ", seen from the rotating frame" : "")
+        << ", ramped over " << distributorRamp << " s" << endl;
 }

@@ -76,6 +76,8 @@ def main():
             run(["/usr/bin/reconstructPar", "-case", case, "-latestTime"], env, os.path.join(case, "log.reconstructPar"))
         layers = layer_pressure(case)
         progress = [l for l in log.splitlines() if l.startswith("progress:")]
+        if args.restart_from and "frozen particles from the restart" not in log:
+            sys.exit("the solver did not read the particles from the LIGGGHTS restart")
     eps = 1 - 8 * math.pi / 6 * D ** 3 / 0.005 ** 3
     ergun = 150 * MU * U0 * (1 - eps) ** 2 / (eps ** 3 * D ** 2) + 1.75 * RHO * U0 ** 2 * (1 - eps) / (eps ** 3 * D)
     # Inside the bed, between the layers of cell centres at z = 32.5 and 67.5 mm (cells 6, 13):
