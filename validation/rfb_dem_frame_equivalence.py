@@ -10,8 +10,8 @@ Pass criteria (tolerance TOL, default 0.02; the rotating run is the reference):
   1. inner bed radius: |r_lab - r_rot| / r_rot <= TOL, with r_in the radius where the solid
      fraction first reaches half its plateau (postprocess.py);
   2. profile, bed core: the solid fraction in radial bands one particle diameter wide, from
-     the wall inward down to r_in + d (all bands fully inside the bed: about 5 for the paper's
-     1.2 cm bed), max over the bands of |phi_lab - phi_rot| / phi_rot <= TOL;
+     the wall inward, all of them inside [r_in + d, R] (4 bands for the 1.2 cm bed), max over
+     the bands of |phi_lab - phi_rot| / phi_rot <= TOL;
   3. profile, whole bed including the free surface: the largest difference of the cumulative
      solid-volume distributions F(r) = (solid volume at radius < r) / (total),
      max_r |F_lab(r) - F_rot(r)| <= TOL (a shift of the free surface by 0.24 mm or a 2 %
@@ -20,6 +20,12 @@ Solid fractions are computed by splitting each sphere's volume over the radial b
 (postprocess.py, bins of d/8 here). Both runs must have been made with the same G, spin-up,
 depth and particle number. Exit status 0: pass; 1: a criterion failed (the numbers are
 printed); 2: a run failed or the inputs do not match.
+
+Measured (serial, fixed seed: the result is reproducible): inner radius 0.31 %, core bands
+0.60 %, cumulative 0.67 %; two rotating-frame runs with different random initial velocities
+differ by 0.37 %, 1.2 %, 0.21 %: the frames agree to within the run-to-run scatter. The lab
+frame with the cylinder's surface_ang_vel instead of a turning mesh (--lab-walls surface)
+gives 1.8 %, 10 %, 6.8 % and fails criteria 2 and 3 (its bed is vibrated and compacted).
 """
 import argparse
 import json
