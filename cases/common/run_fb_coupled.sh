@@ -28,7 +28,9 @@ Usage: Allrun [options]
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
+  --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's)
   --steps N          DEM steps per CFD step (default 10)
+  --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1, as the RFB's; 0: at once)
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
                      bed_settled.restart of the settle folder, made when missing or when its
                      depth, height or settle time differ from the options)
@@ -56,7 +58,7 @@ number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$|^[.][0-9]+([eE][-+]
 positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
 integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
 
-caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart=""
+caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
 write="" dumpEvery="" runDir="" settleDir=""
 while [[ $# -gt 0 ]]; do
@@ -70,7 +72,9 @@ while [[ $# -gt 0 ]]; do
         --model) need "$@"; model="$2"; shift 2 ;;
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
+        --ramp) need "$@"; ramp="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --settle) need "$@"; settle="$2"; shift 2 ;;
         --settle-only) settleOnly=1; shift ;;
@@ -89,13 +93,14 @@ while [[ $# -gt 0 ]]; do
     esac
 done
 [[ -n "$caseDir" ]] || die "--case is required"
-positive --umf-multiple "$multiple"; integer --np "$np"; integer --steps "$steps"
+number --ramp "$ramp"; positive --umf-multiple "$multiple"; integer --np "$np"; integer --steps "$steps"
 positive --settle "$settle"; positive --height "$height"; positive --slice-depth "$sliceDepth"
 positive --cell "$cell"; [[ "$plenum" =~ ^[0-9]+$ ]] || die "--plenum expects a non-negative integer, got '$plenum'"
 positive --cone-height "$coneHeight"; number --half-angle "$halfAngle"
 awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
+[[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=2.0 || end=5.0; }
 positive --end "$end"
 [[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }
@@ -175,13 +180,18 @@ umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
 [[ -n "$u0" && -n "$umf" ]] || die "rfb-umf gave no u0 / u_mf"
 
 # ---- 2. coupled run
+if awk -v r="$ramp" 'BEGIN { exit !(r > 0) }'; then
+    inletU="type uniformFixedValue; uniformValue table ((0 (0 0 0)) ($ramp (0 0 $u0))); value uniform (0 0 0);"
+else
+    inletU="type fixedValue; value uniform (0 0 $u0);"
+fi
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
        "$runDir"/{log.*,screen.liggghts,mesh.json,run_info.txt,summary.txt,summary.json,*.png}
 cp -r "$COMMON/fb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
-    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FBDIR@|$FBDIR|" \
+    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|" \
@@ -209,7 +219,9 @@ np=$np
 model=$model
 viscous=$viscous
 voidage=$voidage
+fluid_velocity=$fluidVelocity
 steps=$steps
+ramp=$ramp
 dt=$dt
 cone_height=$coneHeight
 half_angle=$halfAngle
@@ -221,7 +233,7 @@ meshArgs=(--depth "$depth" --height "$height" --cell "$cell" --plenum "$plenum")
 blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
 
 echo "Allrun: $variant FB, $N particles, 1 G, u0 = $u0 m/s = $multiple u_mf (u_mf $umf m/s), model $model," \
-     "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
+     "viscous $viscous, voidage $voidage, fluid velocity $fluidVelocity, ramp $ramp s, $end s, np $np -> $runDir"
 start=$(date +%s.%N)
 if [[ "$np" -gt 1 ]]; then
     decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"

@@ -384,7 +384,7 @@ void CfdDemCoupling::readFrozenRestart(const fileName& restart, const fileName& 
 std::vector<rfb::ExchangeParticle> CfdDemCoupling::exchangeParticles() const
 {
     std::vector<rfb::ExchangeParticle> particles(received_.size());
-    forAll(received_, k)
+    for (size_t k = 0; k < received_.size(); ++k)
     {
         particles[k].cell = received_[k].cell;
         particles[k].velocity = rfb::Vector3(received_[k].v[0], received_[k].v[1], received_[k].v[2]);
@@ -452,7 +452,7 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
         // from its cell's value (see MomentumExchange: the gas takes it explicitly)
         const interpolationCellPoint<vector> interpolate(U);
         offsets_.resize(received_.size());
-        forAll(received_, k)
+        for (size_t k = 0; k < received_.size(); ++k)
         {
             const point x(received_[k].x[0], received_[k].x[1], received_[k].x[2]);
             offsets_[k] = toRfb(interpolate.interpolate(x, received_[k].cell) - U[received_[k].cell]);
@@ -488,7 +488,7 @@ void CfdDemCoupling::evolve
 
     // Voidage from the solid volume each cell received.
     scalarField solid(mesh_.nCells(), 0.0);
-    forAll(receivedCell_, k) solid[receivedCell_[k]] += receivedVolume_[k];
+    for (size_t k = 0; k < receivedCell_.size(); ++k) solid[receivedCell_[k]] += receivedVolume_[k];
     const scalarField& V = mesh_.V();
     label bounded = 0;
     scalarField& eps = voidage.primitiveFieldRef();
@@ -545,7 +545,7 @@ void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& 
     // Model A: the gas carries eps grad p, the particles the rest, -V_p grad P.
     const volVectorField gradP(fvc::grad(p));
     std::vector<double> answers(3*drag.size());
-    forAll(received_, k)
+    for (size_t k = 0; k < received_.size(); ++k)
     {
         vector f(drag[k].x, drag[k].y, drag[k].z);
         if (modelA_)
@@ -559,7 +559,7 @@ void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& 
     if (host_)
     {
         std::vector<double> forces(state_.size()/7*3, 0.0);
-        forAll(routedIndex_, i)
+        for (size_t i = 0; i < routedIndex_.size(); ++i)
         {
             const int r = routedIndex_[i];
             if (r < 0) continue;  // outside the mesh: no gas, no force (counted in report)
