@@ -46,3 +46,13 @@ foreach(np 1 2)
   set_tests_properties(rfb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
     PROCESSORS ${np} TIMEOUT 900)
 endforeach()
+
+# Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
+foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile)
+  add_test(NAME cfdDemFoam_bad_input_${entry}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
+            --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+            --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
+            --entry ${entry})
+  set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration)
+endforeach()

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Smoke test of the coupled FB case (cases/fb-paper): the reduced slice, a short settle
-(--settle s of DEM only) and --end s of cfdDemFoam on --np ranks, in a temporary folder (the
+(--settle s of DEM only) and --end s of cfdDemFoam on --np ranks, full inflow at once (--ramp 0),
+in a temporary folder (the
 case's run/ is not touched). It must finish and stay bounded: no NaN in the solver log,
 voidage in (0, 1], no particle lost by LIGGGHTS, every particle inside the box
 (|x| <= W/2, 0 <= z <= H, to a particle radius), solid volume and drag exchange conserved to
@@ -33,7 +34,7 @@ def main():
     try:
         settle, run = os.path.join(work, "settle"), os.path.join(work, "coupled")
         cmd = [os.path.join(HERE, "Allrun"), "--reduced", "--settle", str(a.settle), "--settle-dir", settle,
-               "--end", str(a.end), "--np", str(a.np), "--run-dir", run, "--write", str(a.end)]
+               "--end", str(a.end), "--np", str(a.np), "--run-dir", run, "--write", str(a.end), "--ramp", "0"]
         r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=1500)
         open(os.path.join(work, "log.Allrun"), "w").write(r.stdout + r.stderr)
         if r.returncode != 0:

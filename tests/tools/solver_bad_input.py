@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""cfdDemFoam must stop with a non-zero exit and a message naming the dictionary entry for each
+bad couplingProperties value (on the packed-bed case)."""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+CASES = {
+    "model": ("model           A;", "model           C;", "model C is unknown"),
+    "dragModel": ("dragModel       ErgunWenYu;", "dragModel       Stokes;", "dragModel Stokes is unknown"),
+    "voidageMethod": ("voidageMethod   centre;", "voidageMethod   smooth;", "voidageMethod smooth is unknown"),
+    "minVoidage": ("minVoidage      0;", "minVoidage      1.5;", "minVoidage 1.5 must be in [0, 1)"),
+    "fluidVelocity": ("minVoidage      0;", "minVoidage      0;\nfluidVelocity   nearest;", "fluidVelocity nearest is unknown"),
+    "grid": ("grid            { type cartesian; }", "grid            { type polar; }", "grid type polar is unknown"),
+    "particles": ("particles       frozen;", "particles       gas;", "particles gas is unknown"),
+    "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles"),
+}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--solver", required=True)
+    p.add_argument("--blockmesh", default="/usr/bin/blockMesh")
+    p.add_argument("--case", required=True)
+    p.add_argument("--project-dir", default="/usr/share/openfoam")
+    p.add_argument("--entry", required=True, choices=sorted(CASES))
+    a = p.parse_args()
+    env = dict(os.environ, WM_PROJECT_DIR=a.project_dir)
+    old, new, expected = CASES[a.entry]
+    with tempfile.TemporaryDirectory() as work:
+        case = os.path.join(work, "case")
+        shutil.copytree(a.case, case)
+        with open(os.path.join(case, "constant", "particles.dat"), "w") as f:
+            f.write("0.01 0.01 0.05 0.002\n")
+        props = os.path.join(case, "constant", "couplingProperties")
+        text = open(props).read()
+        if old not in text:
+            sys.exit(f"the test case lacks '{old}'")
+        open(props, "w").write(text.replace(old, new))
+        subprocess.run([a.blockmesh, "-case", case], env=env, capture_output=True, check=True)
+        try:
+            r = subprocess.run([os.path.abspath(a.solver), "-case", case], env=env, capture_output=True,
+                               text=True, errors="replace", timeout=120)
+        except subprocess.TimeoutExpired:
+            sys.exit("cfdDemFoam hung")
+    out = r.stdout + r.stderr
+    if r.returncode == 0:
+        sys.exit(f"bad {a.entry} accepted")
+    if r.returncode < 0:
+        sys.exit(f"crashed (signal {-r.returncode}) instead of a clean error")
+    if expected not in out:
+        sys.exit(f"error does not say '{expected}':\n{out[-1500:]}")
+    print(f"ok: exit {r.returncode}: {expected}")
+
+
+if __name__ == "__main__":
+    main()
