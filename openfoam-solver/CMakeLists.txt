@@ -56,3 +56,11 @@ foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid partic
             --entry ${entry})
   set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration)
 endforeach()
+
+# The reduced coupled FB case (cases/fb-paper), short, serial and on two ranks: it must stay bounded.
+foreach(np 1 2)
+  add_test(NAME fb_reduced_coupled_case_stays_bounded_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np ${np} --end 0.02 --settle 0.2)
+  set_tests_properties(fb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
+    PROCESSORS ${np} TIMEOUT 900)
+endforeach()

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Smoke test of the coupled FB case (cases/fb-paper): the reduced slice, a short settle
-(--settle s of DEM only) and --end s of cfdDemFoam on --np ranks, full inflow at once (--ramp 0),
-in a temporary folder (the
-case's run/ is not touched). It must finish and stay bounded: no NaN in the solver log,
-voidage in (0, 1], no particle lost by LIGGGHTS, every particle inside the box
+(--settle s of DEM only) and --end s of cfdDemFoam on --np ranks, full inflow at once
+(--ramp 0), in a temporary folder (the case's run/ is not touched). It must finish and stay
+bounded: no NaN in the solver log, voidage in (0, 1], no particle lost by LIGGGHTS, every
+particle inside the box
 (|x| <= W/2, 0 <= z <= H, to a particle radius), solid volume and drag exchange conserved to
 round-off, pressure drop and coating CSV written, the settled bed height plausible.
 

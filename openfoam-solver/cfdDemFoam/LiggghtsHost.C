@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "atom.h"
+#include "domain.h"
 #include "fix_cfd_force.h"
 #include "input.h"
 #include "lammps.h"
@@ -72,7 +73,11 @@ void LiggghtsHost::particles(std::vector<double>& state) const
     for (int i = 0; i < n; ++i)
     {
         double* s = &state[7*static_cast<size_t>(i)];
-        s[0] = atom->x[i][0]; s[1] = atom->x[i][1]; s[2] = atom->x[i][2];
+        // LIGGGHTS wraps periodic coordinates only when it rebuilds its neighbour lists: in
+        // between a particle may sit just outside the box; the gas must see it inside.
+        double x[3] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+        lmp_->domain->remap(x);
+        s[0] = x[0]; s[1] = x[1]; s[2] = x[2];
         s[3] = atom->v[i][0]; s[4] = atom->v[i][1]; s[5] = atom->v[i][2];
         s[6] = 2.0*atom->radius[i];
     }
