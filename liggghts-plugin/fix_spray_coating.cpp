@@ -80,7 +80,7 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
       cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
       model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
-      statisticsStep_(-1), inZoneLocal_(0)
+      statisticsStep_(-1)
 {
   clock_ = update->atime + (update->ntimestep - update->atimestep) * update->dt;
   if (!atom->radius_flag)
@@ -246,7 +246,6 @@ void FixSprayCoating::updateZone()
   const int nlocal = atom->nlocal;
   const double dt = update->dt, t = now();
   const rfb::SprayCone cone = currentCone();
-  inZoneLocal_ = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const bool inside = cone.contains({x[i][0], x[i][1], x[i][2]});
@@ -259,7 +258,6 @@ void FixSprayCoating::updateZone()
     }
     state[i][IN_ZONE] = inside ? 1.0 : 0.0;
     if (!inside) continue;
-    inZoneLocal_++;
     state[i][TIME_IN_ZONE] += dt;
     if (model_ == RESIDENCE) state[i][COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
   }

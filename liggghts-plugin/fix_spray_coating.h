@@ -73,7 +73,6 @@ class FixSprayCoating : public Fix {
   double clock_;              // simulated time, s (kept in restarts)
   bigint statisticsStep_;
   double statistics_[NOUTPUT];
-  int inZoneLocal_;
 };
 
 }  // namespace LAMMPS_NS
