@@ -35,6 +35,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "common"))
 import paper_params  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
+from postprocess import read_dump  # noqa: E402  (the LIGGGHTS text-dump reader of the RFB case)
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")
@@ -68,17 +70,6 @@ def read_field(path, ncells):
     if n != ncells or len(values) != ncells:
         raise RuntimeError("%s: %d values, mesh has %d cells" % (path, len(values), ncells))
     return values
-
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.readlines()
-    for i, line in enumerate(lines):
-        if line.startswith("ITEM: ATOMS"):
-            names = line.split()[2:]
-            data = np.loadtxt(lines[i + 1:], ndmin=2)
-            return {n: data[:, k] for k, n in enumerate(names)}
-    raise RuntimeError("%s: no ITEM: ATOMS" % path)
 
 
 def dump_step(path):
