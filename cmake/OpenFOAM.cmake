@@ -8,7 +8,7 @@
 #   rfb_add_openfoam_application(NAME SOURCES ... [INCLUDE_DIRS ...] [LIBS ...])
 #   rfb_add_openfoam_library(NAME SOURCES ... [INCLUDE_DIRS ...] [LIBS ...])   (shared)
 #   RFB_OPENFOAM_SRC, RFB_OPENFOAM_LIBRARY_DIR, RFB_OPENFOAM_PROJECT_DIR (WM_PROJECT_DIR at run
-#   time), RFB_OPENFOAM_BLOCKMESH
+#   time), RFB_OPENFOAM_BLOCKMESH, RFB_OPENFOAM_POSTPROCESS
 
 # The header/library match is verified for exactly this package version.
 set(RFB_OPENFOAM_PACKAGE_VERSION "1912.200626-1+b1")
@@ -56,6 +56,10 @@ get_filename_component(RFB_OPENFOAM_PROJECT_DIR "${RFB_OPENFOAM_PROJECT_DIR}" DI
 find_program(RFB_OPENFOAM_BLOCKMESH NAMES blockMesh PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT RFB_OPENFOAM_BLOCKMESH)
   message(FATAL_ERROR "/usr/bin/blockMesh not found: apt-get install openfoam=${RFB_OPENFOAM_PACKAGE_VERSION}")
+endif()
+find_program(RFB_OPENFOAM_POSTPROCESS NAMES postProcess PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT RFB_OPENFOAM_POSTPROCESS)
+  message(FATAL_ERROR "/usr/bin/postProcess not found: apt-get install openfoam=${RFB_OPENFOAM_PACKAGE_VERSION}")
 endif()
 
 # Headers: prepared once per build tree; the stamp names the source version it holds.

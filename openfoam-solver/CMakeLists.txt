@@ -48,7 +48,7 @@ foreach(np 1 2)
 endforeach()
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
-foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile)
+foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
@@ -63,4 +63,22 @@ foreach(np 1 2)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np ${np} --end 0.02 --settle 0.2)
   set_tests_properties(fb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
     PROCESSORS ${np} TIMEOUT 900)
+endforeach()
+
+# Gas-side frame terms (Coriolis, centrifugal, transformed inflow): the gas alone in the RFB
+# annulus against the analytic sink + free vortex, and the rotating-frame run against the
+# lab-frame run on the same mesh (tests/tools/gas_frame_swirl.py).
+foreach(variant "vessel;viscous" "none;inviscid")
+  list(GET variant 0 swirl)
+  list(GET variant 1 gas)
+  set(flags "")
+  if(gas STREQUAL "inviscid")
+    set(flags "--inviscid")
+  endif()
+  add_test(NAME gas_frame_terms_match_free_vortex_swirl_${swirl}_${gas}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/gas_frame_swirl.py
+            --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+            --postprocess ${RFB_OPENFOAM_POSTPROCESS} --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
+            --frame rotating --swirl ${swirl} ${flags} --compare-frames)
+  set_tests_properties(gas_frame_terms_match_free_vortex_swirl_${swirl}_${gas} PROPERTIES LABELS integration)
 endforeach()

@@ -1,7 +1,8 @@
 // Distributor inflow (couplingProperties/distributor, optional): gas enters through the
 // cylindrical distributor at the superficial velocity u0, radially inward. Swirl `none`: no
 // tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
-// distributor. In the rotating frame the lab velocity is seen minus omega x r. The patch
+// distributor, at vesselOmega (default: the frame's omega; a lab-frame run must give it).
+// In the rotating frame the lab velocity is seen minus omega x r. The patch
 // voidage must be 1 (particle-free plenum), so interstitial = superficial there.
 // rampTime T (s, optional): u0 grows linearly from 0 over T, as an operator opens the valve,
 // instead of hitting the packed bed at once (a sudden start lifts the bed as a plug).
@@ -28,6 +29,12 @@ if (couplingProperties.found("distributor"))
         FatalIOErrorInFunction(dist) << "swirl " << swirl << " is unknown; valid: none vessel"
             << exit(FatalIOError);
     }
+    const vector vesselOmega(dist.lookupOrDefault<vector>("vesselOmega", omega.value()));
+    if (swirl == "vessel" && mag(vesselOmega) == 0)
+    {
+        FatalIOErrorInFunction(dist) << "swirl vessel needs the vessel's rate: give vesselOmega "
+            "(rad/s) in the lab frame, where frame/omega is 0" << exit(FatalIOError);
+    }
     if (!isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi]))
     {
         FatalIOErrorInFunction(dist) << "U on the distributor patch " << patchName
@@ -40,7 +47,7 @@ if (couplingProperties.found("distributor"))
         vector r(Cf[facei] - axisOrigin);
         r -= axis*(axis & r);
         vector lab(-u0*r/mag(r));
-        if (swirl == "vessel") lab += (omega.value() ^ r);
+        if (swirl == "vessel") lab += (vesselOmega ^ r);
         inflow[facei] = lab - (omega.value() ^ r);  // frame velocity (omega 0: lab)
     }
     distributorPatch = patchi;

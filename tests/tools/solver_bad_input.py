@@ -16,6 +16,10 @@ CASES = {
     "fluidVelocity": ("minVoidage      0;", "minVoidage      0;\nfluidVelocity   nearest;", "fluidVelocity nearest is unknown"),
     "grid": ("grid            { type cartesian; }", "grid            { type polar; }", "grid type polar is unknown"),
     "particles": ("particles       frozen;", "particles       gas;", "particles gas is unknown"),
+    "swirl": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl spin; }",
+              "swirl spin is unknown"),
+    "vesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl vessel; }",
+                    "swirl vessel needs the vessel's rate"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles"),
 }
 
