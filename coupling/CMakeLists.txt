@@ -8,6 +8,7 @@ add_library(rfbCoupling STATIC
   StructuredGrid.cpp
   Voidage.cpp
   MinimumFluidization.cpp
+  BedExpansion.cpp
   ParticleRouter.cpp
   MomentumExchange.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,7 +4,8 @@ add_executable(rfbUnitTests
   unit/test_spray_cone.cpp
   unit/test_coating_statistics.cpp
   unit/test_drag_laws.cpp
-  unit/test_voidage.cpp)
+  unit/test_voidage.cpp
+  unit/test_bed_expansion.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 

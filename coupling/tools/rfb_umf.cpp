@@ -1,20 +1,27 @@
 // rfb-umf: minimum fluidization velocity of the paper's particles (Wen & Yu), for a rotating
-// bed at G times gravity at the distributor or for the conventional bed (1 G).
+// bed at G times gravity at the distributor or for the conventional bed (1 G). For the rotating
+// bed also the packed annulus' own u_mf (Ergun integrated with U = u0 R / r: whole bed and free
+// surface) and, at u0, how far the homogeneously expanded bed reaches towards the axis against
+// the bag filter (coupling/BedExpansion.h, the paper's Ergun / Wen & Yu drag).
 //   rfb-umf [--G 10] [--radius 0.06] [--diameter 2e-3] [--density 1373] [--gas-density 1.205]
-//           [--viscosity 1.8e-5] [--multiple 1.8]
+//           [--viscosity 1.8e-5] [--multiple 1.8] [--inner-radius 0.048] [--voidage 0.4]
+//           [--filter 0.02]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 
+#include "BedExpansion.h"
+#include "DragLaws.h"
 #include "MinimumFluidization.h"
 
 namespace {
 [[noreturn]] void usage(const std::string& problem)
 {
     std::fprintf(stderr, "rfb-umf: %s\nusage: rfb-umf [--G N] [--radius R] [--diameter D] [--density RHO_P] "
-                         "[--gas-density RHO_F] [--viscosity MU] [--multiple M]\n", problem.c_str());
+                         "[--gas-density RHO_F] [--viscosity MU] [--multiple M]\n"
+                         "               [--inner-radius R_I] [--voidage EPS] [--filter R_F]\n", problem.c_str());
     std::exit(2);
 }
 
@@ -30,7 +37,7 @@ double number(const char* option, const char* text)
 
 int main(int argc, char** argv)
 {
-    double g = 1.0, radius = 0.06, multiple = 1.8;
+    double g = 1.0, radius = 0.06, multiple = 1.8, innerRadius = 0.048, voidage = 0.4, filter = 0.02;
     rfb::FluidizationInput in{2e-3, 1373.0, 1.205, 1.8e-5, 9.81};
     for (int i = 1; i < argc; ++i) {
         const char* option = argv[i];
@@ -43,8 +50,14 @@ int main(int argc, char** argv)
         else if (!std::strcmp(option, "--gas-density")) in.fluidDensity = number(option, value);
         else if (!std::strcmp(option, "--viscosity")) in.viscosity = number(option, value);
         else if (!std::strcmp(option, "--multiple")) multiple = number(option, value);
+        else if (!std::strcmp(option, "--inner-radius")) innerRadius = number(option, value);
+        else if (!std::strcmp(option, "--voidage")) voidage = number(option, value);
+        else if (!std::strcmp(option, "--filter")) filter = number(option, value);
         else usage(std::string("unknown option ") + option);
     }
+    if (!(voidage < 1.0)) usage("option --voidage expects a value below 1");
+    if (!(innerRadius < radius)) usage("option --inner-radius must be below --radius");
+    if (!(filter < innerRadius)) usage("option --filter must be below --inner-radius");
     in.acceleration = g * 9.81;
     const double umf = rfb::minimumFluidizationVelocity(in);
     const double omega = std::sqrt(in.acceleration / radius);
@@ -53,5 +66,22 @@ int main(int argc, char** argv)
     if (g != 1.0) std::printf("omega = %.6g rad/s at R = %g m\n", omega, radius);
     std::printf("Ar = %.6g\nu_mf = %.6g m/s (Wen & Yu)\nu0 = %g u_mf = %.6g m/s\n", rfb::archimedesNumber(in), umf,
                 multiple, multiple * umf);
+    if (g == 1.0) return 0;
+    const rfb::AnnularBed bed{radius, innerRadius, voidage, omega, in.diameter, in.particleDensity, in.fluidDensity,
+                              in.viscosity};
+    const double whole = rfb::packedAnnulusMinimumFluidization(bed), surface = rfb::surfaceMinimumFluidization(bed);
+    std::printf("packed annulus r_i = %g m, eps = %g (Ergun with U = u0 R / r): the whole bed fluidizes at "
+                "%.6g m/s (%.3f u_mf), its free surface at %.6g m/s (%.3f u_mf)\n",
+                innerRadius, voidage, whole, whole / umf, surface, surface / umf);
+    const rfb::BedExpansion expanded = rfb::expandAnnularBed(bed, rfb::dragErgunWenYu, multiple * umf);
+    std::printf("at u0, homogeneously expanded (Ergun / Wen & Yu, paper eqs. 5, 6, 13, 14): inner radius %.4g m, "
+                "surface voidage %.3f; a lone particle is held down to r = %.4g m; filter at %g m\n",
+                expanded.innerRadius, expanded.surfaceVoidage, expanded.elutriationRadius, filter);
+    if (expanded.elutriates || expanded.elutriationRadius >= filter)
+        std::printf("warning: at u0 particles blown inside r = %.4g m are carried onto the filter%s\n",
+                    expanded.elutriationRadius, expanded.elutriates ? ", and the expanded bed does not fit outside it" : "");
+    else if (expanded.innerRadius < filter + 5 * in.diameter)
+        std::printf("warning: at u0 the expanded bed reaches within 5 particle diameters of the filter: "
+                    "bubbles will throw particles onto it\n");
     return 0;
 }

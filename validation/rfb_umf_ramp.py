@@ -1,0 +1,179 @@
+#!/usr/bin/env python3
+"""Minimum fluidization velocity of the RFB measured from a simulated pressure-drop ramp.
+
+Runs the reduced coupled case (cases/rfb-reduced) with the distributor velocity growing
+linearly from 0 to --multiple x u_mf(Wen & Yu) over --ramp seconds, and plots the bed pressure
+drop against the superficial velocity at the distributor u0(t):
+  - bed pressure drop = inlet - outlet minus the gas-only drop of the freeboard (Bernoulli from
+    the bed surface r_i to the filter r_f, with the gas leaving the bed co-rotating and a free
+    vortex inside: rho/2 [u0^2 R^2 (1/r_f^2 - 1/r_i^2) + omega^2 r_i^2 (r_i^2/r_f^2 - 1)]);
+  - the packed bed: Ergun integrated over the annulus with u(r) = u0 R / r
+      dP = 150 mu (1-e)^2/(e^3 d^2) u0 R ln(R/r_i) + 1.75 rho (1-e)/(e^3 d) u0^2 R^2 (1/r_i - 1/R);
+  - the fully fluidized bed: its weight in the centrifugal field (1-e)(rho_p-rho_f) w^2 (R^2-r_i^2)/2.
+u_mf(ramp) is where the packed branch of the simulated drop (fitted as a multiple of Ergun
+over u0 <= 0.5 u_mf) meets its fluidized plateau (the mean over the last 20 % of the ramp):
+the classic reading of a fluidization curve; u_mf(surface) where the packed bed's local
+Ergun gradient at r_i equals the local weight (the surface starts to move: an RFB fluidizes
+from its free surface outward). Reported next to u_mf(Wen & Yu, omega^2 R) of build/bin/rfb-umf.
+
+  validation/rfb_umf_ramp.py [--G 10] [--multiple 1.5] [--ramp 1.0] [--run-dir DIR] [--reuse]
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
+sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
+import paper_params  # noqa: E402
+from postprocess import analyse_bed  # noqa: E402
+
+RHO_F, MU = 1.205, 1.8e-5  # air (paper Table 2), as in cases/common/rfb_cfd/constant/transportProperties
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--G", type=float, default=10)
+    p.add_argument("--multiple", type=float, default=1.5, help="u0 at the end of the ramp, in u_mf(Wen & Yu)")
+    p.add_argument("--ramp", type=float, default=1.0, help="ramp duration = simulated time, s")
+    p.add_argument("--filter", type=float, default=0.02)
+    p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
+    p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
+    p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
+    a = p.parse_args()
+    if a.ramp <= 0 or a.multiple <= 0:
+        sys.exit("rfb_umf_ramp.py: --ramp and --multiple must be > 0")
+    run = os.path.abspath(a.run_dir)
+    if not a.reuse:
+        command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", repr(a.G), "--umf-multiple",
+                   repr(a.multiple), "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
+                   "--run-dir", run]
+        print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
+        if subprocess.run(command).returncode != 0:
+            sys.exit("rfb_umf_ramp.py: the coupled run failed")
+    analyse(run, a)
+
+
+def read_case(run):
+    """u0 at the end of the ramp, the vessel's omega, the slice depth and the filter radius, from
+    the run's couplingProperties (written by the case driver)."""
+    keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None}
+    for line in open(os.path.join(run, "constant", "couplingProperties")):
+        words = line.split("//")[0].replace(";", " ").split()
+        if words and words[0] in keys and len(words) > 1:
+            keys[words[0]] = float(words[1])
+    missing = [k for k, value in keys.items() if value is None]
+    if missing:
+        sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
+    return keys["superficialVelocity"], keys["vesselOmega"], keys["depth"], keys["filterRadius"]
+
+
+def first_dump(run):
+    folder = os.path.join(run, "VTK-particles")
+    dumps = [f for f in os.listdir(folder) if f.startswith("particles_") and f.endswith(".txt") and "final" not in f]
+    if not dumps:
+        sys.exit(f"{folder}: no particle dumps")
+    return os.path.join(folder, min(dumps, key=lambda f: int(f.split("_")[1].split(".")[0])))
+
+
+def analyse(run, a):
+    v = paper_params.read()
+    R, d, rho_p = v["R"], v["d"], v["rho"]
+    u_end, omega, depth, r_f = read_case(run)
+    bed = analyse_bed(first_dump(run), depth, R, 0.001)
+    r_i, eps = bed["r_in"], 1.0 - bed["plateau"]
+    umf_wy = u_end / a.multiple
+    weight = (1 - eps) * (rho_p - RHO_F) * omega ** 2 * (R ** 2 - r_i ** 2) / 2
+    A = 150 * MU * (1 - eps) ** 2 / (eps ** 3 * d ** 2)
+    B = 1.75 * RHO_F * (1 - eps) / (eps ** 3 * d)
+    ergun = lambda u: A * u * R * math.log(R / r_i) + B * u * u * R * R * (1 / r_i - 1 / R)
+    freeboard = lambda u: 0.5 * RHO_F * (u * u * R * R * (1 / r_f ** 2 - 1 / r_i ** 2)
+                                         + omega ** 2 * r_i ** 2 * (r_i ** 2 / r_f ** 2 - 1))
+    # surface: local Ergun gradient at r_i with u = u0 R / r_i equals the local weight per volume
+    surface_weight = (1 - eps) * (rho_p - RHO_F) * omega ** 2 * r_i
+    u_surface = solve(lambda u: A * u * R / r_i + B * (u * R / r_i) ** 2 - surface_weight, 1e-6, 100)
+    u_packed = solve(lambda u: ergun(u) - weight, 1e-6, 100)
+
+    rows = [l.split() for l in open(os.path.join(run, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
+    t = [float(r[0]) for r in rows]
+    total = [float(r[1]) for r in rows]
+    u = [u_end * min(ti / a.ramp, 1.0) for ti in t]
+    window = max(1, int(round(a.smooth / (t[1] - t[0])))) if len(t) > 1 else 1
+    smooth = moving_average(total, window)
+    bed_dp = [s - freeboard(ui) for s, ui in zip(smooth, u)]
+    # The classic reading: the packed branch (the simulated drop over u0 <= 0.5 u_mf, fitted as
+    # s x Ergun) meets the fluidized plateau (the mean drop over the last 20 % of the ramp).
+    packed = [(b, ergun(ui)) for ui, b in zip(u, bed_dp) if 0 < ui <= 0.5 * umf_wy]
+    top = [b for ui, b in zip(u, bed_dp) if ui >= 0.8 * u_end]
+    if not packed or not top:
+        sys.exit("rfb_umf_ramp.py: the ramp has no packed branch or no plateau to read")
+    scale = sum(b * e for b, e in packed) / sum(e * e for _, e in packed)
+    plateau = sum(top) / len(top)
+    reached = solve(lambda x: scale * ergun(x) - plateau, 1e-6, 100)
+    peak = max(bed_dp)
+    lines = [
+        f"bed: r_i {r_i:.5f} m, voidage {eps:.3f}; fully fluidized {weight:.1f} Pa; filter {r_f} m",
+        f"u_mf(Wen & Yu, omega^2 R) {umf_wy:.4f} m/s; packed Ergun meets the weight at {u_packed:.4f} m/s "
+        f"({u_packed / umf_wy:.3f} u_mf); the surface starts to move at {u_surface:.4f} m/s ({u_surface / umf_wy:.3f} u_mf)",
+        f"simulated ramp 0 -> {u_end:.4f} m/s over {a.ramp} s: packed branch {scale:.3f} x Ergun, plateau "
+        f"{plateau:.1f} Pa ({plateau / weight:.3f} x weight), peak {peak:.1f} Pa ({peak / weight:.3f} x weight)",
+        f"u_mf(ramp) = {reached:.4f} m/s = {reached / umf_wy:.3f} u_mf(Wen & Yu) (packed branch meets the plateau)",
+    ]
+    for speed in (0.25, 0.5, 0.75):
+        k = min(range(len(u)), key=lambda i: abs(u[i] - speed * umf_wy))
+        lines.append(f"  at u0 = {speed:.2f} u_mf: bed drop {bed_dp[k]:.1f} Pa, packed Ergun {ergun(u[k]):.1f} Pa "
+                     f"(ratio {bed_dp[k] / ergun(u[k]):.3f})")
+    text = "\n".join(lines)
+    print(text)
+    open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(u, bed_dp, label=f"cfdDemFoam, bed (inlet - outlet - freeboard), {a.smooth * 1e3:.0f} ms average")
+    grid = [u_end * k / 200 for k in range(201)]
+    ax.plot(grid, [ergun(g) for g in grid], "k:", label=f"packed bed, Ergun over the annulus (eps {eps:.2f})")
+    ax.axhline(weight, color="k", ls="--", label=f"fully fluidized {weight:.0f} Pa")
+    ax.axvline(umf_wy, color="C1", ls="-.", label=f"u_mf Wen & Yu {umf_wy:.2f} m/s")
+    ax.axvline(reached, color="C2", ls="-.", label=f"u_mf ramp {reached:.2f} m/s")
+    ax.plot(grid, [scale * ergun(g) for g in grid], color="C2", lw=0.8, ls=":", label=f"{scale:.2f} x Ergun (packed branch fit)")
+    ax.axhline(plateau, color="C2", lw=0.8, ls="--", label=f"plateau {plateau:.0f} Pa")
+    ax.set_ylim(0, 2.5 * weight)
+    ax.set_xlabel("u0 at the distributor (m/s)")
+    ax.set_ylabel("bed pressure drop (Pa)")
+    ax.set_title(f"RFB {a.G:g} G, reduced slice: pressure-drop ramp")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "umf_ramp.png"), dpi=120)
+    print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
+
+
+def moving_average(values, window):
+    """Centred moving average (a trailing one would lag the ramp by half the window)."""
+    prefix = [0.0]
+    for value in values:
+        prefix.append(prefix[-1] + value)
+    half = window // 2
+    out = []
+    for k in range(len(values)):
+        lo, hi = max(0, k - half), min(len(values), k + half + 1)
+        out.append((prefix[hi] - prefix[lo]) / (hi - lo))
+    return out
+
+
+def solve(f, lo, hi):
+    """Root of an increasing f on [lo, hi] by bisection."""
+    if f(lo) > 0 or f(hi) < 0:
+        return float("nan")
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(mid) < 0 else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+if __name__ == "__main__":
+    main()
