@@ -1,16 +1,116 @@
 #!/usr/bin/env python3
-"""Plots of a coupled RFB run: bed pressure drop against the fully fluidized value, and the
-coefficient of variation of the coating mass Cv(t) (paper eq. 19). Writes PNGs and
-summary.txt into the run folder."""
+"""Plots of a coupled RFB run: bed pressure drop against the fully fluidized value, the
+coefficient of variation of the coating mass Cv(t) (paper eq. 19), where the particles are
+(radial percentiles over time, and how many sit on the bag filter: a bed blown onto the filter
+shows here first), bubbling (share of the settled bed's cells with voidage above 0.8, the
+paper's Ergun / Wen-Yu switch) and a voidage map. Writes pressure_drop.png, coating_cv.png,
+bed_radius.png, voidage_map.png and summary.txt into the run folder.
+Needs the cell centres in 0/C (postProcess -func writeCellCentres -time 0, done by the driver)."""
 import argparse
 import csv
 import math
 import os
+import re
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
+from foam_fields import read_field  # noqa: E402
+from postprocess import read_dump  # noqa: E402
+
+R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius; voidage of a bubble cell
+
+
+def read_case(run):
+    """Numbers of the run from its couplingProperties (written by the case driver)."""
+    keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
+            "demTimeStep": None}
+    for line in open(os.path.join(run, "constant", "couplingProperties")):
+        words = line.split("//")[0].replace(";", " ").split()
+        if words and words[0] in keys and len(words) > 1:
+            keys[words[0]] = float(words[1])
+    missing = [k for k, value in keys.items() if value is None]
+    if missing:
+        sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
+    return keys
+
+
+def bed_radius(run, case, lines):
+    """Radial percentiles of the particle centres over time, from the text dumps."""
+    folder = os.path.join(run, "VTK-particles")
+    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(folder)
+                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+    if not dumps:
+        return
+    near = case["filterRadius"] + 0.005
+    t, p10, p50, on_filter = [], [], [], []
+    for step, name in dumps:
+        d = read_dump(os.path.join(folder, name))
+        r = sorted(math.hypot(x, z) for x, z in zip(d["x"], d["z"]))
+        t.append((step - dumps[0][0]) * case["demTimeStep"])
+        p10.append(r[len(r) // 10]); p50.append(r[len(r) // 2])
+        on_filter.append(100.0 * sum(1 for x in r if x < near) / len(r))
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(t, [1e3 * x for x in p10], label="10 % of the particles inside")
+    ax.plot(t, [1e3 * x for x in p50], label="median")
+    ax.axhline(1e3 * case["filterRadius"], color="k", ls="--", label="bag filter")
+    ax.set_xlabel("t (s)"); ax.set_ylabel("radius (mm)")
+    ax2 = ax.twinx()
+    ax2.plot(t, on_filter, color="C3", lw=0.8, label="within 5 mm of the filter")
+    ax2.set_ylabel("particles within 5 mm of the filter (%)", color="C3")
+    ax.legend(loc="lower left", fontsize=8)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "bed_radius.png"), dpi=120)
+    lines.append(f"particle radius at the end: 10 % inside {1e3 * p10[-1]:.1f} mm, median {1e3 * p50[-1]:.1f} mm; "
+                 f"within 5 mm of the filter: {on_filter[-1]:.1f} % (most {max(on_filter):.1f} %)")
+
+
+def bubbling(run, case, lines):
+    """Share of the settled bed's cells (r > BED_INNER) with voidage above BUBBLE per write time,
+    and a voidage map (mid-depth layer) at the last one."""
+    centres_file = os.path.join(run, "0", "C")
+    if not os.path.exists(centres_file):
+        lines.append("bubbling: no cell centres (0/C), skipped")
+        return
+    centres = read_field(centres_file)
+    times = sorted((d for d in os.listdir(run) if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and float(d) > 0
+                    and os.path.exists(os.path.join(run, d, "voidage"))), key=float)
+    if not times:
+        return
+    radius = [math.hypot(c[0], c[2]) for c in centres]
+    bed = [k for k, r in enumerate(radius) if r > BED_INNER]
+    share = []
+    for time in times:
+        eps = read_field(os.path.join(run, time, "voidage"), len(centres))
+        share.append(100.0 * sum(1 for k in bed if eps[k] > BUBBLE) / len(bed))
+    late = share[len(share) // 2:]
+    lines.append(f"bubble cells (voidage > {BUBBLE}) in the settled bed region r > {BED_INNER} m: "
+                 f"{sum(late) / len(late):.1f} % over the second half (min {min(late):.1f}, max {max(late):.1f} %)")
+    ys = sorted(set(round(c[1], 9) for c in centres))
+    mid = ys[len(ys) // 2]
+    layer = [k for k, c in enumerate(centres) if round(c[1], 9) == mid]
+    eps = read_field(os.path.join(run, times[-1], "voidage"), len(centres))
+    # the annulus is structured: rings x sectors; edges halfway between centres, the filter and R outside
+    rings = sorted(set(round(radius[k], 9) for k in layer))
+    sectors = sorted(set(round(math.atan2(centres[k][2], centres[k][0]), 9) for k in layer))
+    grid = [[float("nan")] * len(sectors) for _ in rings]
+    for k in layer:
+        grid[rings.index(round(radius[k], 9))][sectors.index(round(math.atan2(centres[k][2], centres[k][0]), 9))] = eps[k]
+    r_edges = [case["filterRadius"]] + [0.5 * (a + b) for a, b in zip(rings, rings[1:])] + [R_VESSEL]
+    step = 2 * math.pi / len(sectors)
+    t_edges = [sectors[0] - 0.5 * step + step * j for j in range(len(sectors) + 1)]
+    fig = plt.figure(figsize=(5.5, 5))
+    ax = fig.add_subplot(projection="polar")
+    ax.grid(False)
+    sc = ax.pcolormesh(t_edges, [1e3 * r for r in r_edges], grid, cmap="viridis", vmin=0.3, vmax=1.0, shading="flat")
+    ax.set_ylim(0, 1e3 * R_VESSEL)
+    ax.set_title(f"voidage at t = {times[-1]} s (mid-depth)", fontsize=9)
+    fig.colorbar(sc, ax=ax, label="voidage", shrink=0.8)
+    fig.tight_layout(); fig.savefig(os.path.join(run, "voidage_map.png"), dpi=120)
 
 
 def main():
@@ -56,7 +156,13 @@ def main():
     lines = [f"u0 {a.u0} m/s, omega {a.omega} rad/s",
              f"pressure drop, mean over the second half: {mean_late:.1f} Pa; fully fluidized {full:.1f} Pa "
              f"(ratio {mean_late / full:.3f})"] + lines
-    open(os.path.join(a.run, "summary.txt"), "w").write("\n".join(lines) + "\n")
+    case = read_case(a.run)
+    bed_radius(a.run, case, lines)
+    bubbling(a.run, case, lines)
+    summary = os.path.join(a.run, "summary.txt")
+    with open(summary + ".tmp", "w") as f:  # whole or not at all
+        f.write("\n".join(lines) + "\n")
+    os.replace(summary + ".tmp", summary)
     print("\n".join(lines))
 
 

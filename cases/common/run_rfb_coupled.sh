@@ -16,6 +16,9 @@ usage() {
 Usage: Allrun [options]
   --G G              centrifugal acceleration at the wall in g (default 10; paper: 10 20 40)
   --umf-multiple M   superficial gas velocity u0 = M u_mf(G) (default 1.8; paper: 1.8 2.1)
+  --umf wenyu|annulus  which u_mf: Wen & Yu at omega^2 R (default, DESIGN.md) or the packed
+                     annulus' (Ergun with U = u0 R / r; 0.81 of Wen & Yu's at 10 G, what a simulated
+                     pressure ramp measures: validation/rfb_umf_ramp.py); build/bin/rfb-umf prints both
   --end T            simulated time in s (default: reduced 1.0, full 0.5)
   --np N             MPI ranks (default 1)
   --model A|B        gas model (default A, the paper's)
@@ -36,13 +39,14 @@ die() { echo "Allrun: error: $*" >&2; exit 2; }
 need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
 number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
 
-ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+umf=wenyu ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
         --case) need "$@"; caseDir="$2"; shift 2 ;;
         --G) need "$@"; G="$2"; shift 2 ;;
         --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
+        --umf) need "$@"; umf="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
         --np) need "$@"; np="$2"; shift 2 ;;
         --model) need "$@"; model="$2"; shift 2 ;;
@@ -62,6 +66,7 @@ done
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; number --filter "$filter"; number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
+[[ "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be wenyu or annulus, got '$umf'"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
@@ -86,18 +91,21 @@ depth=$(sed -n 's/^depth=//p' "$info"); periodic=$(sed -n 's/^periodic=//p' "$in
 
 omega=$("$PYTHON" -c "import math,sys; sys.path.insert(0,'$COMMON'); import paper_params as p; v=p.read(); print(repr(math.sqrt($G*v['g0']/v['R'])))")
 dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
-u0=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" | sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p')
+umfReport=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" --umf "$umf" --filter "$filter") || die "rfb-umf failed"
+u0=$(sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p' <<< "$umfReport")
+grep '^warning' <<< "$umfReport" | sed 's/^/Allrun: rfb-umf: /' || true
 [[ -n "$u0" ]] || die "rfb-umf gave no u0"
 
 labFrame=0 gasOmega=$omega
 [[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
-[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf-$frame"
+suffix=""; [[ "$umf" == annulus ]] && suffix="-annulus"
+[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*}
 cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
-        -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
+        -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
@@ -129,4 +137,5 @@ fi
 grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
+postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeCellCentres" 2>&1 || echo "Allrun: warning: writeCellCentres failed (see log)"
 "$PYTHON" "$COMMON/plot_coupled.py" "$runDir" --u0 "$u0" --omega "$omega" || die "plotting failed"

@@ -16,13 +16,14 @@ import math
 import os
 import re
 import shutil
-import struct
 import subprocess
 import sys
 import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TEMPLATE = os.path.join(ROOT, "cases", "common", "rfb_cfd")
+sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
+from foam_fields import read_field  # noqa: E402
 R, R_F, DEPTH, U0, OMEGA = 0.06, 0.02, 0.006, 5.0, 40.43513323831146
 
 
@@ -165,23 +166,6 @@ def check(case, time, a):
         failed = failed or max(gap_u, gap_r, gap_p) > a.frame_tolerance
     if failed:
         sys.exit("the gas does not follow the analytic annulus flow")
-
-
-def read_field(path):
-    """internalField of an OpenFOAM ascii or binary volScalarField / volVectorField."""
-    data = open(path, "rb").read()
-    binary = re.search(rb"format\s+binary", data[:3000]) is not None
-    body = data[data.index(b"internalField"):]
-    m = re.match(rb"internalField\s+nonuniform\s+List<(scalar|vector)>\s*(\d+)\s*\(", body)
-    if not m:
-        sys.exit(f"{path}: no nonuniform internalField")
-    width, count = (1 if m.group(1) == b"scalar" else 3), int(m.group(2))
-    start = m.end()
-    if binary:
-        values = struct.unpack("<%dd" % (width * count), body[start:start + 8 * width * count])
-    else:
-        values = [float(v) for v in re.findall(rb"[-+0-9.eE]+", body[start:body.index(b";", start)])[:width * count]]
-    return [values[k * width:(k + 1) * width] for k in range(count)] if width == 3 else list(values)
 
 
 def run(command, env, log):
