@@ -47,6 +47,11 @@ foreach(np 1 2)
     PROCESSORS ${np} TIMEOUT 900)
 endforeach()
 
+# The same in the lab frame: the gas at rest frame, the STL cylinder turning in LIGGGHTS.
+add_test(NAME rfb_reduced_coupled_lab_frame_stays_bounded_np1
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np 1 --end 0.015 --frame lab)
+set_tests_properties(rfb_reduced_coupled_lab_frame_stays_bounded_np1 PROPERTIES LABELS integration TIMEOUT 900)
+
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
 foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega)
   add_test(NAME cfdDemFoam_bad_input_${entry}

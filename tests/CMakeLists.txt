@@ -28,3 +28,10 @@ endforeach()
 add_test(NAME rfb_dem_lab_and_rotating_frames_agree
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_dem_frame_equivalence.py)
 set_tests_properties(rfb_dem_lab_and_rotating_frames_agree PROPERTIES LABELS validation TIMEOUT 3600)
+
+# Slow validation (not in CI): u_mf from a simulated pressure ramp on the reduced coupled RFB
+# against the packed annulus' Ergun value (within 5 %), plateau at the bed's weight (15 %).
+add_test(NAME rfb_umf_from_pressure_ramp_matches_packed_annulus
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_umf_ramp.py --check
+          --run-dir ${CMAKE_BINARY_DIR}/validation/rfb_umf_ramp)
+set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIES LABELS validation TIMEOUT 3600)

@@ -46,6 +46,10 @@ def main():
     p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
     p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
     p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
+    p.add_argument("--check", action="store_true",
+                   help="exit 1 unless u_mf(ramp) is within --tolerance of the packed annulus' u_mf and the "
+                        "plateau within 15 %% of the bed's weight")
+    p.add_argument("--tolerance", type=float, default=0.05)
     a = p.parse_args()
     if a.ramp <= 0 or a.multiple <= 0:
         sys.exit("rfb_umf_ramp.py: --ramp and --multiple must be > 0")
@@ -150,6 +154,16 @@ def analyse(run, a):
     fig.tight_layout()
     fig.savefig(os.path.join(run, "umf_ramp.png"), dpi=120)
     print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
+    if a.check:
+        failures = []
+        if not abs(reached / u_packed - 1) <= a.tolerance:
+            failures.append(f"u_mf(ramp) {reached:.4f} m/s is {100 * (reached / u_packed - 1):+.1f} % off the packed "
+                            f"annulus' {u_packed:.4f} m/s (tolerance {100 * a.tolerance:g} %)")
+        if not abs(plateau / weight - 1) <= 0.15:
+            failures.append(f"plateau {plateau:.1f} Pa is not within 15 % of the weight {weight:.1f} Pa")
+        if failures:
+            sys.exit("\n".join(failures))
+        print("check passed")
 
 
 def moving_average(values, window):

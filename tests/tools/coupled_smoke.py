@@ -27,14 +27,16 @@ def main():
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--end", type=float, default=0.01)
     p.add_argument("--spinup", type=float, default=0.1)
+    p.add_argument("--frame", choices=["rotating", "lab"], default="rotating",
+                   help="lab: turning STL cylinder in LIGGGHTS and the gas at rest frame")
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as work:
         dem = os.path.join(work, "dem")
         run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", str(a.spinup), "--coat", "0",
-             "--run-dir", dem], os.path.join(work, "log.dem"))
+             "--frame", a.frame, "--run-dir", dem], os.path.join(work, "log.dem"))
         cfd = os.path.join(work, "cfd")
         out = run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--restart", os.path.join(dem, "bed_spunup.restart"),
-                   "--end", str(a.end), "--np", str(a.np), "--run-dir", cfd], os.path.join(work, "log.cfd"))
+                   "--end", str(a.end), "--np", str(a.np), "--frame", a.frame, "--run-dir", cfd], os.path.join(work, "log.cfd"))
         log = open(os.path.join(cfd, "log.cfdDemFoam"), errors="replace").read()
         progress = [l for l in log.splitlines() if l.startswith("progress:")]
         if not progress:
@@ -70,7 +72,7 @@ def main():
         print(progress[-1])
         if failures:
             sys.exit("\n".join(sorted(set(failures))))
-        print(f"bounded: np {a.np}, {len(progress)} progress lines, {len(radii)} particle rows checked")
+        print(f"bounded: {a.frame} frame, np {a.np}, {len(progress)} progress lines, {len(radii)} particle rows checked")
 
 
 if __name__ == "__main__":
