@@ -33,6 +33,7 @@ sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
 sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
 import paper_params  # noqa: E402
 from postprocess import analyse_bed  # noqa: E402
+from plot_coupled import read_case  # noqa: E402
 
 RHO_F, MU = 1.205, 1.8e-5  # air (paper Table 2), as in cases/common/rfb_cfd/constant/transportProperties
 
@@ -43,6 +44,7 @@ def main():
     p.add_argument("--multiple", type=float, default=1.5, help="u0 at the end of the ramp, in u_mf(Wen & Yu)")
     p.add_argument("--ramp", type=float, default=1.0, help="ramp duration = simulated time, s")
     p.add_argument("--filter", type=float, default=0.02)
+    p.add_argument("--voidage", choices=["centre", "divided"], default="centre", help="voidage method of the run")
     p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
     p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
     p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
@@ -57,25 +59,11 @@ def main():
     if not a.reuse:
         command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", repr(a.G), "--umf-multiple",
                    repr(a.multiple), "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
-                   "--run-dir", run]
+                   "--voidage", a.voidage, "--run-dir", run]
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
             sys.exit("rfb_umf_ramp.py: the coupled run failed")
     analyse(run, a)
-
-
-def read_case(run):
-    """u0 at the end of the ramp, the vessel's omega, the slice depth and the filter radius, from
-    the run's couplingProperties (written by the case driver)."""
-    keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None}
-    for line in open(os.path.join(run, "constant", "couplingProperties")):
-        words = line.split("//")[0].replace(";", " ").split()
-        if words and words[0] in keys and len(words) > 1:
-            keys[words[0]] = float(words[1])
-    missing = [k for k, value in keys.items() if value is None]
-    if missing:
-        sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
-    return keys["superficialVelocity"], keys["vesselOmega"], keys["depth"], keys["filterRadius"]
 
 
 def first_dump(run):
@@ -89,7 +77,8 @@ def first_dump(run):
 def analyse(run, a):
     v = paper_params.read()
     R, d, rho_p = v["R"], v["d"], v["rho"]
-    u_end, omega, depth, r_f = read_case(run)
+    case = read_case(run)
+    u_end, omega, depth, r_f = (case[k] for k in ("superficialVelocity", "vesselOmega", "depth", "filterRadius"))
     bed = analyse_bed(first_dump(run), depth, R, 0.001)
     r_i, eps = bed["r_in"], 1.0 - bed["plateau"]
     umf_wy = u_end / a.multiple

@@ -16,9 +16,10 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
+
+from logged_run import run
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TEMPLATE = os.path.join(ROOT, "cases", "common", "rfb_cfd")
@@ -166,14 +167,6 @@ def check(case, time, a):
         failed = failed or max(gap_u, gap_r, gap_p) > a.frame_tolerance
     if failed:
         sys.exit("the gas does not follow the analytic annulus flow")
-
-
-def run(command, env, log):
-    result = subprocess.run(command, env=env, capture_output=True, text=True, errors="replace", timeout=600)
-    open(log, "w").write(result.stdout + result.stderr)
-    if result.returncode != 0:
-        sys.exit(f"{' '.join(command)} failed ({result.returncode}):\n{(result.stdout + result.stderr)[-3000:]}")
-    return result.stdout
 
 
 if __name__ == "__main__":

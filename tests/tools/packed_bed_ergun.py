@@ -8,9 +8,10 @@ import argparse
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
+
+from logged_run import run
 
 D, RHO, MU, U0 = 2e-3, 1.205, 1.8e-5, 0.3
 
@@ -107,14 +108,6 @@ def layer_pressure(case):
     count = int(lines[1])
     values = [float(v) for v in lines[3:3 + count]]
     return [sum(values[16 * k:16 * (k + 1)]) / 16 for k in range(20)]
-
-
-def run(command, env, log):
-    result = subprocess.run(command, env=env, capture_output=True, text=True, errors="replace", timeout=900)
-    open(log, "w").write(result.stdout + result.stderr)
-    if result.returncode != 0:
-        sys.exit(f"{' '.join(command)} failed ({result.returncode}):\n{(result.stdout + result.stderr)[-3000:]}")
-    return result.stdout
 
 
 if __name__ == "__main__":
