@@ -19,10 +19,10 @@ import shutil
 import sys
 import tempfile
 
+from annulus_case import make_annulus_case
 from logged_run import run
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-TEMPLATE = os.path.join(ROOT, "cases", "common", "rfb_cfd")
 sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
 from foam_fields import read_field  # noqa: E402
 R, R_F, DEPTH, U0, OMEGA = 0.06, 0.02, 0.006, 5.0, 40.43513323831146
@@ -51,16 +51,9 @@ def main():
     work = a.keep or tempfile.mkdtemp()
     try:
         case = os.path.join(work, "case")
-        shutil.rmtree(case, ignore_errors=True)
-        for sub in ("0", "system"):
-            shutil.copytree(os.path.join(TEMPLATE, sub), os.path.join(case, sub))
-        os.makedirs(os.path.join(case, "constant"))
-        shutil.copy(os.path.join(TEMPLATE, "constant", "transportProperties"), os.path.join(case, "constant"))
-        write_dictionaries(case, a)
-        run([sys.executable, os.path.join(ROOT, "cases", "common", "rfb_mesh.py"), case, "--filter", str(R_F),
-             "--depth", str(DEPTH), "--nr", str(a.nr), "--ntheta", str(a.ntheta), "--nz", "1", "--grading", "1",
-             "--periodic"], env, os.path.join(case, "log.rfb_mesh"))
-        run([a.blockmesh, "-case", case], env, os.path.join(case, "log.blockMesh"))
+        make_annulus_case(case, properties(a), [], a.end, 2.5e-5,
+                          ["--filter", str(R_F), "--depth", str(DEPTH), "--nr", str(a.nr), "--ntheta", str(a.ntheta),
+                           "--nz", "1", "--grading", "1", "--periodic"], a.blockmesh, env)
         log = run([os.path.abspath(a.solver), "-case", case], env, os.path.join(case, "log.cfdDemFoam"))
         run([a.postprocess, "-case", case, "-func", "writeCellCentres", "-latestTime"], env,
             os.path.join(case, "log.writeCellCentres"))
@@ -71,27 +64,17 @@ def main():
             shutil.rmtree(work, ignore_errors=True)
 
 
-def write_dictionaries(case, a):
+def properties(a):
+    """couplingProperties of the gas-only run: no particles, inflow at u0, the run's frame."""
     gas_omega = OMEGA if a.frame == "rotating" else 0.0
-    with open(os.path.join(case, "constant", "couplingProperties"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\n"
-                f"model A;\nviscous {'false' if a.inviscid else 'true'};\ndragModel ErgunWenYu;\n"
-                "voidageMethod centre;\nminVoidage 0;\n"
-                "grid { type cylindrical; origin (0 0 0); axis (0 1 0); reference (1 0 0); }\n"
-                f"frame {{ omega (0 {gas_omega!r} 0); origin (0 0 0); }}\n"
-                f"distributor {{ patch inlet; superficialVelocity {U0}; axis (0 1 0); swirl {a.swirl}; "
-                f"vesselOmega (0 {OMEGA!r} 0); rampTime 0; }}\n"
-                'particles frozen;\nfrozenCoeffs { file "$FOAM_CASE/constant/particles.dat"; }\n'
-                "progress { interval 0.01; pressureDropFrom inlet; pressureDropTo outlet; }\n")
-    with open(os.path.join(case, "constant", "particles.dat"), "w") as f:
-        f.write("# x y z d (m): none, the gas alone\n")
-    with open(os.path.join(case, "system", "controlDict"), "w") as f:
-        f.write("FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n"
-                f"application cfdDemFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\nendTime {a.end};\n"
-                "deltaT 2.5e-5;\nwriteControl runTime;\n"
-                f"writeInterval {a.end};\npurgeWrite 0;\nwriteFormat ascii;\nwritePrecision 12;\n"
-                "timeFormat general;\ntimePrecision 8;\nrunTimeModifiable false;\n")
-    os.remove(os.path.join(case, "system", "controlDict.template"))
+    return (f"model A;\nviscous {'false' if a.inviscid else 'true'};\ndragModel ErgunWenYu;\n"
+            "voidageMethod centre;\nminVoidage 0;\n"
+            "grid { type cylindrical; origin (0 0 0); axis (0 1 0); reference (1 0 0); }\n"
+            f"frame {{ omega (0 {gas_omega!r} 0); origin (0 0 0); }}\n"
+            f"distributor {{ patch inlet; superficialVelocity {U0}; axis (0 1 0); swirl {a.swirl}; "
+            f"vesselOmega (0 {OMEGA!r} 0); rampTime 0; }}\n"
+            'particles frozen;\nfrozenCoeffs { file "$FOAM_CASE/constant/particles.dat"; }\n'
+            "progress { interval 0.01; pressureDropFrom inlet; pressureDropTo outlet; }\n")
 
 
 def analytic(r, swirl, frame):
