@@ -498,6 +498,18 @@ void CfdDemCoupling::evolve
         if (minVoidage_ > 0 && eps[celli] < minVoidage_) { eps[celli] = minVoidage_; ++bounded; }
     }
     boundedCells_ = returnReduce(bounded, sumOp<label>());
+    // Without a bound a cell holding more particle volume than its own volume has eps <= 0,
+    // and the drag laws divide by eps: stop here with the reason, not with a floating-point trap.
+    label empty = 0;
+    forAll(eps, celli) if (eps[celli] <= 0) ++empty;
+    if (returnReduce(empty, sumOp<label>()) > 0)
+    {
+        FatalErrorInFunction
+            << "voidage <= 0 in " << returnReduce(empty, sumOp<label>()) << " cells (lowest " << gMin(eps)
+            << ") at time " << mesh_.time().timeName() << ": the particle volume assigned to them (voidageMethod "
+            << voidageMethod_ << ") exceeds their volume. The cells are too small for the particles; use larger "
+            << "cells, voidageMethod divided, or a bound minVoidage in couplingProperties" << exit(FatalError);
+    }
     voidage.correctBoundaryConditions();
     // sum over cells of (1 - eps) dV + volume outside the mesh = sum of particle volumes
     {

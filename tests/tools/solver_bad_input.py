@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """cfdDemFoam must stop with a non-zero exit and a message naming the dictionary entry for each
-bad couplingProperties value (on the packed-bed case)."""
+bad couplingProperties value (on the packed-bed case), and with the reason when a cell is
+overfilled with particles."""
 import argparse
 import os
 import shutil
@@ -20,8 +21,11 @@ CASES = {
               "swirl spin is unknown"),
     "vesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl vessel; }",
                     "swirl vessel needs the vessel's rate"),
+    # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound
+    "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles"),
 }
+PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
 
 
 def main():
@@ -38,7 +42,7 @@ def main():
         case = os.path.join(work, "case")
         shutil.copytree(a.case, case)
         with open(os.path.join(case, "constant", "particles.dat"), "w") as f:
-            f.write("0.01 0.01 0.05 0.002\n")
+            f.write("".join(line + "\n" for line in PARTICLES.get(a.entry, ["0.01 0.01 0.05 0.002"])))
         props = os.path.join(case, "constant", "couplingProperties")
         text = open(props).read()
         if old not in text:
