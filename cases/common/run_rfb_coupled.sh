@@ -29,7 +29,8 @@ Usage: Allrun [options]
   --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
   --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
                      gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
-  --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>/bed_spunup.restart,
+  --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
+                     the bed spun up at this G (no suffix at 10 G),
                      made by cases/rfb-dem/Allrun when missing)
   --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf inside the case)
   -h, --help         this text
@@ -75,11 +76,15 @@ write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last tim
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
 
 if [[ -z "$restart" ]]; then
-    restart="$ROOT/cases/rfb-dem/run/$variant-$frame/bed_spunup.restart"
+    # the bed spun up at this run's G: cases/rfb-dem/run/<variant>-<frame> at 10 G, ...-G<G> otherwise
+    bedDir="$ROOT/cases/rfb-dem/run/$variant-$frame"
+    awk -v g="$G" 'BEGIN { exit !(g == 10) }' || bedDir="$bedDir-G$G"
+    restart="$bedDir/bed_spunup.restart"
     if [[ ! -f "$restart" ]]; then
-        echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only)"
-        if [[ "$variant" == full ]]; then "$ROOT/cases/rfb-dem/Allrun" --full --frame "$frame" --coat 0 --np "$np"
-        else "$ROOT/cases/rfb-dem/Allrun" --frame "$frame" --coat 0 --np "$np"; fi
+        echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only, $G G)"
+        demArgs=(--frame "$frame" --coat 0 --np "$np" --G "$G" --run-dir "$bedDir")
+        [[ "$variant" == full ]] && demArgs+=(--full)
+        "$ROOT/cases/rfb-dem/Allrun" "${demArgs[@]}"
     fi
 fi
 [[ -f "$restart" ]] || die "spun-up DEM bed $restart not found"
@@ -88,6 +93,10 @@ info="$(dirname "$restart")/run_info.txt"
 [[ -f "$info" ]] || die "$info (depth, periodicity of the bed) not found next to the restart"
 depth=$(sed -n 's/^depth=//p' "$info"); periodic=$(sed -n 's/^periodic=//p' "$info")
 [[ -n "$depth" && -n "$periodic" ]] || die "$info lacks depth= or periodic="
+bedG=$(sed -n 's/^G=//p' "$info")
+if [[ -n "$bedG" ]] && awk -v a="$bedG" -v b="$G" 'BEGIN { exit !(a != b) }'; then
+    echo "Allrun: warning: the bed $restart was spun up at $bedG G; this run is at $G G"
+fi
 
 omega=$("$PYTHON" -c "import math,sys; sys.path.insert(0,'$COMMON'); import paper_params as p; v=p.read(); print(repr(math.sqrt($G*v['g0']/v['R'])))")
 dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
