@@ -9,8 +9,11 @@ Navier-Stokes equations alike:
     p(r) - p(r_f) = (|u(r_f)|^2 - |u(r)|^2) / 2                   (kinematic, Bernoulli)
 Seen from the frame turning at omega the same flow has u_theta(rel) = Gamma / r - omega r and
 the same static pressure; the solver gets there only if its Coriolis and centrifugal terms
-(UEqn.H) and the transformed inflow (setDistributorInflow.H) are right. Checked: u_theta and p
-at every cell centre against the formulas, to --tolerance of their range."""
+(UEqn.H) and the transformed inflow (setDistributorInflow.H) are right. Checked, ring by ring
+(each ring of cells averaged) from the --skip-outlet'th ring outward (the zeroGradient U
+outlet is first order): u_r and u_theta to --tolerance of the largest speed, the pressure rise
+to --tolerance of the whole rise; with --compare-frames also the other frame's run on the same
+mesh, to --frame-tolerance."""
 import argparse
 import math
 import os
@@ -19,10 +22,9 @@ import shutil
 import sys
 import tempfile
 
-from annulus_case import make_annulus_case
+from annulus_case import ROOT, make_annulus_case
 from logged_run import run
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
 from foam_fields import read_field  # noqa: E402
 R, R_F, DEPTH, U0, OMEGA = 0.06, 0.02, 0.006, 5.0, 40.43513323831146
@@ -54,7 +56,7 @@ def main():
         make_annulus_case(case, properties(a), [], a.end, 2.5e-5,
                           ["--filter", str(R_F), "--depth", str(DEPTH), "--nr", str(a.nr), "--ntheta", str(a.ntheta),
                            "--nz", "1", "--grading", "1", "--periodic"], a.blockmesh, env)
-        log = run([os.path.abspath(a.solver), "-case", case], env, os.path.join(case, "log.cfdDemFoam"))
+        run([os.path.abspath(a.solver), "-case", case], env, os.path.join(case, "log.cfdDemFoam"))
         run([a.postprocess, "-case", case, "-func", "writeCellCentres", "-latestTime"], env,
             os.path.join(case, "log.writeCellCentres"))
         latest = max((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e-]+", d) and float(d) > 0), key=float)
