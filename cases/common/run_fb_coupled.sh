@@ -11,11 +11,8 @@
 set -euo pipefail
 
 COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-ROOT="$(cd "$COMMON/../.." && pwd)"
+source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, WM_PROJECT_DIR; die, need, number
 FBDIR="$ROOT/cases/fb-paper"
-BIN="$ROOT/build/bin"
-PYTHON=/usr/bin/python3
-export WM_PROJECT_DIR=/usr/share/openfoam
 
 usage() {
     cat <<USAGE
@@ -52,9 +49,6 @@ Usage: Allrun [options]
   -h, --help         this text
 USAGE
 }
-die() { echo "Allrun: error: $*" >&2; exit 2; }
-need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
-number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$|^[.][0-9]+([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
 positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
 integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
 

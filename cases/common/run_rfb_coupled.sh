@@ -6,10 +6,7 @@
 set -euo pipefail
 
 COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-ROOT="$(cd "$COMMON/../.." && pwd)"
-BIN="$ROOT/build/bin"
-PYTHON=/usr/bin/python3
-export WM_PROJECT_DIR=/usr/share/openfoam
+source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, WM_PROJECT_DIR; die, need, number
 
 usage() {
     cat <<USAGE
@@ -36,9 +33,6 @@ Usage: Allrun [options]
   -h, --help         this text
 USAGE
 }
-die() { echo "Allrun: error: $*" >&2; exit 2; }
-need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }
-number() { [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$ ]] || die "$1 expects a non-negative number, got '$2'"; }
 
 umf=wenyu ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do

@@ -27,24 +27,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "common"))
 sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
 import paper_params  # noqa: E402
-from make_initial_bed import layers_y, min_distance  # noqa: E402  (the RFB lattice helpers)
+from make_initial_bed import add_lattice_arguments, layers_y, min_distance  # noqa: E402  (the RFB lattice helpers)
 
 
 def main():
     p = paper_params.read()
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--out", required=True, help="data file to write")
-    ap.add_argument("--n", type=int, default=None,
-                    help="number of particles (default: the paper's 30000 for the full depth, "
-                         "30000 * depth / 0.051 for a slice)")
-    ap.add_argument("--depth", type=float, default=p["depth0"], help="depth (y), m")
+    add_lattice_arguments(ap, p)
     ap.add_argument("--height", type=float, default=0.25, help="box height (gas outlet, DEM lid), m")
-    ap.add_argument("--periodic", action="store_true", help="periodic slice in y (no covers)")
-    ap.add_argument("--spacing", type=float, default=1.1, help="lattice spacing / d (> 1)")
-    ap.add_argument("--clearance", type=float, default=0.05, help="wall clearance / d")
-    ap.add_argument("--jitter", type=float, default=0.1, help="random initial velocity per component, m/s")
-    ap.add_argument("--seed", type=int, default=20060315, help="random seed of the initial velocities")
-    ap.add_argument("--margin", type=float, default=0.002, help="box margin beyond the walls, m")
     a = ap.parse_args()
 
     d, rho, W = p["d"], p["rho"], 2.0 * p["R"]

@@ -116,24 +116,29 @@ def min_distance(points, cutoff, period_y=None):
     return best
 
 
-def main():
-    p = paper_params.read()
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def add_lattice_arguments(ap, p):
+    """The options every ordered initial bed takes (this one and cases/fb-paper's)."""
     ap.add_argument("--out", required=True, help="data file to write")
     ap.add_argument("--n", type=int, default=None,
-                    help="number of particles (default: paper's 30000 for the full vessel, "
+                    help="number of particles (default: the paper's 30000 for the full depth, "
                          "30000 * depth / 0.051 for a slice)")
-    ap.add_argument("--depth", type=float, default=p["depth0"], help="depth along the axis, m")
+    ap.add_argument("--depth", type=float, default=p["depth0"], help="depth along y (the vessel's axis), m")
     ap.add_argument("--periodic", action="store_true", help="periodic slice along y (no covers)")
     ap.add_argument("--spacing", type=float, default=1.1, help="lattice spacing / d (> 1)")
     ap.add_argument("--clearance", type=float, default=0.05, help="wall clearance / d")
-    ap.add_argument("--corotate", type=float, default=0.0, metavar="G",
-                    help="lab frame: start co-rotating with the vessel at G (v = omega x r, spin omega); "
-                         "default 0: at rest in the data's coordinates (the rotating frame)")
     ap.add_argument("--jitter", type=float, default=0.1,
                     help="standard deviation of the random initial velocity per component, m/s")
     ap.add_argument("--seed", type=int, default=20060315, help="random seed of the initial velocities")
     ap.add_argument("--margin", type=float, default=0.002, help="box margin beyond the walls, m")
+
+
+def main():
+    p = paper_params.read()
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_lattice_arguments(ap, p)
+    ap.add_argument("--corotate", type=float, default=0.0, metavar="G",
+                    help="lab frame: start co-rotating with the vessel at G (v = omega x r, spin omega); "
+                         "default 0: at rest in the data's coordinates (the rotating frame)")
     args = ap.parse_args()
 
     R, d, rho = p["R"], p["d"], p["rho"]
