@@ -3,7 +3,7 @@
 #include "fix_cfd_force.h"
 
 #include <cstring>
-#include <vector>
+#include <string>
 
 #include "atom.h"
 #include "error.h"
@@ -18,6 +18,14 @@ FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
 {
   if (narg != 3)
     error->all(FLERR, "Illegal fix cfd/force command: it takes no keyword (usage: fix ID group cfd/force)");
+  // cfdDemFoam gives every particle its gas force and takes the reaction from all of them: a
+  // group, or a second such fix, would lose momentum the gas still counts.
+  if (igroup != 0)
+    error->all(FLERR, "Illegal fix cfd/force command: group-ID must be all (the gas acts on every particle)");
+  Fix *other = modify->find_fix_style("cfd/force", 0);
+  if (other && strcmp(other->id, id) != 0)
+    error->all(FLERR, ("Illegal fix cfd/force command: fix " + std::string(other->id) +
+                       " is already the cfd/force fix; only one is allowed").c_str());
   propertyId_ = std::string(id) + "_force";
   vector_flag = 1;
   size_vector = 3;

@@ -13,7 +13,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <limits>
 #include <vector>
 
@@ -73,6 +76,36 @@ ConeInput parseCone(rfb::ArgumentParser &parser)
   return cone;
 }
 
+// The fix's global restart record: a tag, the number of values, then the values.
+constexpr double kRestartTag = 7302.0;
+constexpr int kRestartValues = 6;
+
+// Rewrite the CSV at path keeping its header and the rows with step <= lastStep (written
+// whole to a temporary file, then renamed). A missing file is fine. false + reason on failure.
+bool trimRowsAfter(const std::string &path, bigint lastStep, std::string &reason)
+{
+  FILE *in = fopen(path.c_str(), "r");
+  if (!in) return true;
+  std::vector<std::string> keep;
+  bool dropped = false;
+  char line[4096];
+  while (fgets(line, sizeof(line), in)) {
+    const bool header = keep.empty() && !(line[0] >= '0' && line[0] <= '9');
+    if (header || std::strtoll(line, nullptr, 10) <= lastStep) keep.emplace_back(line);
+    else dropped = true;
+  }
+  fclose(in);
+  if (!dropped) return true;
+  const std::string tmp = path + ".tmp";
+  FILE *out = fopen(tmp.c_str(), "w");
+  bool ok = out != nullptr;
+  for (size_t k = 0; ok && k < keep.size(); ++k) ok = fputs(keep[k].c_str(), out) >= 0;
+  if (out) ok = (fclose(out) == 0) && ok;
+  if (ok) ok = rename(tmp.c_str(), path.c_str()) == 0;
+  if (!ok) reason = std::string("cannot rewrite it without the rows after the restart step: ") + strerror(errno);
+  return ok;
+}
+
 }  // namespace
 
 FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
@@ -82,7 +115,7 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
       statisticsStep_(-1)
 {
-  clock_ = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  clock_ = update->get_cur_time();
   if (!atom->radius_flag)
     error->all(FLERR, "Fix spray/coating requires atom_style sphere or granular");
   parse(narg, arg);
@@ -99,7 +132,6 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
   peratom_freq = 1;
   nevery = 1;
   time_depend = 1;
-
 }
 
 void FixSprayCoating::openFile()
@@ -111,11 +143,14 @@ void FixSprayCoating::openFile()
   // A fix restored from a restart file continues the series of the run that wrote it.
   const bool append = restoredFromRestart_;
   if (comm->me == 0) {
-    file_ = fopen(fileName_.c_str(), append ? "a" : "w");
+    // A restart from an earlier checkpoint than the file's last row: the rows after it are
+    // recomputed by this run, so they are dropped first (else they would appear twice).
+    if (append && !trimRowsAfter(fileName_, update->ntimestep, reason)) problem = 1;
+    file_ = problem ? nullptr : fopen(fileName_.c_str(), append ? "a" : "w");
     if (!file_) {
       problem = 1;
-      reason = strerror(errno);
-    } else if (!append || ftell(file_) == 0) {
+      if (reason.empty()) reason = strerror(errno);
+    } else if (!append || (fseek(file_, 0, SEEK_END) == 0 && ftell(file_) == 0)) {
       fprintf(file_, "step,time,meanCoating,stdCoating,Cv,uncoatedFraction,meanCirculationTime,"
                      "entries,inZone,depositedTotal,sprayedTotal,oversprayTotal\n");
       fflush(file_);
@@ -261,11 +296,11 @@ void FixSprayCoating::updateZone()
     state[i][TIME_IN_ZONE] += dt;
     if (model_ == RESIDENCE) state[i][COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
   }
-  if (model_ == FLUX) depositFlux(cone);
+  if (model_ == FLUX) depositFlux();
   else if (model_ == SHADOW) depositShadow(cone);
 }
 
-void FixSprayCoating::depositFlux(const rfb::SprayCone &)
+void FixSprayCoating::depositFlux()
 {
   double **state = array_atom;
   const double *radius = atom->radius;
@@ -399,19 +434,26 @@ void FixSprayCoating::write_restart(FILE *fp)
   double local[3] = {tallyLocal_.intervals, tallyLocal_.totalTime, tallyLocal_.entries};
   double sums[3];
   MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);
-  double state[6] = {sums[0] + tallyRestart_.intervals, sums[1] + tallyRestart_.totalTime,
-                     sums[2] + tallyRestart_.entries, sprayedMass_, oversprayMass_, clock_};
+  // tag and count first: a restart written by another layout stops with a message
+  double state[2 + kRestartValues] = {kRestartTag, kRestartValues,
+                                      sums[0] + tallyRestart_.intervals, sums[1] + tallyRestart_.totalTime,
+                                      sums[2] + tallyRestart_.entries, sprayedMass_, oversprayMass_, clock_};
   if (comm->me == 0) {
     int size = sizeof(state);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(state, sizeof(double), 6, fp);
+    fwrite(state, sizeof(double), 2 + kRestartValues, fp);
   }
 }
 
 void FixSprayCoating::restart(char *buf)
 {
-  double state[6];
-  memcpy(state, buf, sizeof(state));
+  double head[2];
+  memcpy(head, buf, sizeof(head));
+  if (head[0] != kRestartTag || head[1] != kRestartValues)
+    error->all(FLERR, "Fix spray/coating: the restart file holds its state in another layout (written by "
+                      "another version of the fix); start the coating from a fresh fix instead");
+  double state[kRestartValues];
+  memcpy(state, buf + sizeof(head), sizeof(state));
   clock_ = state[5];
   tallyRestart_.intervals = state[0];
   tallyRestart_.totalTime = state[1];

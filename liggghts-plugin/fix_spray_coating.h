@@ -43,7 +43,7 @@ class FixSprayCoating : public Fix {
   rfb::SprayCone currentCone() const;
   double now() const;
   void updateZone();
-  void depositFlux(const rfb::SprayCone &cone);
+  void depositFlux();
   void depositShadow(const rfb::SprayCone &cone);
   void computeStatistics();
   void writeRow();

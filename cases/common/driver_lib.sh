@@ -13,3 +13,5 @@ number() {  # number NAME VALUE: a plain non-negative decimal (1, 1.5, .5, 1e-3)
     [[ "$2" =~ ^[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$|^[.][0-9]+([eE][-+]?[0-9]+)?$ ]] ||
         die "$1 expects a non-negative number, got '$2'"
 }
+positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
+integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }

@@ -49,8 +49,6 @@ Usage: Allrun [options]
   -h, --help         this text
 USAGE
 }
-positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
-integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
@@ -168,7 +166,7 @@ height="$rheight"
 [[ "$rvariant" == "$variant" ]] || echo "Allrun: note: the restart is a $rvariant bed (periodic=$periodic): running it as such"
 variant="$rvariant"
 
-umfOut=$("$BIN/rfb-umf" --G 1 --multiple "$multiple")
+umfOut=$("$BIN/rfb-umf" --G 1 --multiple "$multiple") || die "rfb-umf failed"
 u0=$(sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p' <<< "$umfOut")
 umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
 [[ -n "$u0" && -n "$umf" ]] || die "rfb-umf gave no u0 / u_mf"

@@ -29,7 +29,7 @@ Usage: Allrun [options]
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
                      the bed spun up at this G (no suffix at 10 G),
                      made by cases/rfb-dem/Allrun when missing)
-  --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf inside the case)
+  --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf[-annulus]-<frame> inside the case)
   -h, --help         this text
 USAGE
 }
@@ -59,13 +59,14 @@ while [[ $# -gt 0 ]]; do
 done
 [[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
 [[ -n "$caseDir" ]] || die "--case is required"
-number --ramp "$ramp"; number --filter "$filter"; number --G "$G"; number --umf-multiple "$multiple"; number --np "$np"; number --steps "$steps"
+number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
+integer --np "$np"; integer --steps "$steps"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be wenyu or annulus, got '$umf'"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
-number --end "$end"
+positive --end "$end"
 write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last time is written
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
 
@@ -104,7 +105,8 @@ labFrame=0 gasOmega=$omega
 suffix=""; [[ "$umf" == annulus ]] && suffix="-annulus"
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
-rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*}
+rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
+       "$runDir"/{log.*,screen.liggghts,summary.txt,*.png}  # nothing of an earlier run may pass for this one's
 cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
@@ -132,12 +134,13 @@ if [[ "$np" -gt 1 ]]; then
     extra=(); [[ "$np" -gt 2 ]] && extra=(--oversubscribe)
     mpirun --allow-run-as-root "${extra[@]}" -np "$np" "$BIN/cfdDemFoam" -case "$runDir" -parallel \
         2>&1 | tee "$runDir/log.cfdDemFoam" | grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
     reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed"
 else
     "$BIN/cfdDemFoam" -case "$runDir" 2>&1 | tee "$runDir/log.cfdDemFoam" | \
         grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
 fi
-grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
 postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeCellCentres" 2>&1 || echo "Allrun: warning: writeCellCentres failed (see log)"

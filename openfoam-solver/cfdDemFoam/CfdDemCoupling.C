@@ -228,6 +228,11 @@ void CfdDemCoupling::finish()
     }
 }
 
+void CfdDemCoupling::close()
+{
+    host_.reset();
+}
+
 scalar CfdDemCoupling::couplingTimeStep() const
 {
     return host_ ? demTimeStep_*demStepsPerCfdStep_ : -1;

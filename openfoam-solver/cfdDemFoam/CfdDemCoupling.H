@@ -71,6 +71,9 @@ public:
     //  (e.g. write_restart, write_dump), so that a run can be continued or inspected
     void finish();
 
+    //- Delete the hosted LIGGGHTS (before MPI_Finalize); nothing may be called after it
+    void close();
+
     //- One line: voidage range, outside particles, bounded cells, balance
     void report(Ostream& os, const volScalarField& voidage) const;
 

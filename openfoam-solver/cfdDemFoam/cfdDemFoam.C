@@ -36,6 +36,17 @@ int main(int argc, char *argv[])
     MPI_Initialized(&mpiUp);
     const bool ownMpi = !mpiUp;
     if (ownMpi) MPI_Init(&argc, &argv);
+    if (ownMpi)
+    {
+        int ranks = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+        if (ranks > 1)
+        {
+            // every rank would think it is alone: each would hold all particles and write the case
+            FatalErrorInFunction << "started on " << ranks << " MPI ranks without -parallel: run "
+                "mpirun -np " << ranks << " cfdDemFoam -parallel (after decomposePar)" << exit(FatalError);
+        }
+    }
 
     #include "createTime.H"
     #include "createMesh.H"
@@ -101,13 +112,15 @@ int main(int argc, char *argv[])
                 /gSum(mesh.magSf().boundaryField()[toPatch]);
             if (pressureFile.valid())
             {
-                pressureFile() << runTime.value() << " " << rho.value()*(pFrom - pTo) << nl;
+                // whole lines, flushed: a run that stops keeps every row written so far
+                pressureFile() << runTime.value() << " " << rho.value()*(pFrom - pTo) << endl;
             }
         }
 
         runTime.write();
 
-        const bool last = !runTime.run();
+        // not runTime.run(): it would execute the function objects a second time this step
+        const bool last = runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
         if (runTime.value() >= nextProgress - 0.5*runTime.deltaTValue() || last)
         {
             nextProgress += progressInterval;
@@ -126,6 +139,7 @@ int main(int argc, char *argv[])
     }
 
     particles.finish();
+    particles.close();  // LIGGGHTS goes before MPI_Finalize below
 
     Info<< "End\n" << endl;
 

@@ -46,14 +46,16 @@ double freeParticleErrorAfterOneRevolution(double g)
 TEST(FixRotatingFrame, free_particle_in_rotating_frame_follows_lab_line_10G)
 {
     const double error = freeParticleErrorAfterOneRevolution(10.0);
-    EXPECT_LT(error, 1e-6 * rfbtest::vesselRadius) << "off the lab line by " << error / rfbtest::vesselRadius << " R";
+    // asked: 1e-6 R; measured 8.9e-13 R (10 G), 1.7e-13 R (40 G): 1e-10 R shows a 100x regression
+    EXPECT_LT(error, 1e-10 * rfbtest::vesselRadius) << "off the lab line by " << error / rfbtest::vesselRadius << " R";
     std::printf("[ measured ] 10 G: %.3g R off the lab line after one revolution\n", error / rfbtest::vesselRadius);
 }
 
 TEST(FixRotatingFrame, free_particle_in_rotating_frame_follows_lab_line_40G)
 {
     const double error = freeParticleErrorAfterOneRevolution(40.0);
-    EXPECT_LT(error, 1e-6 * rfbtest::vesselRadius) << "off the lab line by " << error / rfbtest::vesselRadius << " R";
+    // asked: 1e-6 R; measured 8.9e-13 R (10 G), 1.7e-13 R (40 G): 1e-10 R shows a 100x regression
+    EXPECT_LT(error, 1e-10 * rfbtest::vesselRadius) << "off the lab line by " << error / rfbtest::vesselRadius << " R";
     std::printf("[ measured ] 40 G: %.3g R off the lab line after one revolution\n", error / rfbtest::vesselRadius);
 }
 
@@ -90,7 +92,7 @@ TEST(FixRotatingFrame, jacobi_integral_is_conserved_with_centrifugal_force)
         const double j = frame.jacobiIntegral(session.position(1), session.velocity(1));
         worst = std::max(worst, std::fabs(j - jacobi0) / std::fabs(jacobi0));
     }
-    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(worst, 1e-10);  // measured 2.2e-12
     std::printf("[ measured ] complete frame: worst relative Jacobi deviation %.3g over 1e5 steps\n", worst);
 }
 
@@ -109,7 +111,8 @@ TEST(FixRotatingFrame, gravity_in_frame_matches_lab_free_fall_and_reported_vecto
     const double t = steps * rfbtest::timeStep, angle = omega * t;
     const Vector3 expected = frame.labPointToFrame(x0 + Vector3{0, 0, -9.81} * (0.5 * t * t), angle);
     const double error = rfb::norm(session.position(1) - expected);
-    EXPECT_LT(error, 1e-6 * rfbtest::vesselRadius);
+    EXPECT_LT(error, 1e-10 * rfbtest::vesselRadius);
+    std::printf("[ measured ] gravity in the frame: %.3g R off the lab free fall\n", error / rfbtest::vesselRadius);
     const Vector3 g = frame.labToFrame({0, 0, -9.81}, angle);
     EXPECT_NEAR(session.fixVector("frame", 0), angle, 1e-9);
     EXPECT_NEAR(session.fixVector("frame", 1), g.x, 1e-9);

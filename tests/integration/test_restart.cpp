@@ -34,6 +34,7 @@ void addBed(LiggghtsSession& session)
 
 struct Snapshot {
     std::vector<double> values;
+    double deposited = 0.0;  // spray mass deposited on the bed: the test needs some
 };
 
 Snapshot snapshot(LiggghtsSession& session)
@@ -45,7 +46,9 @@ Snapshot snapshot(LiggghtsSession& session)
         for (int c = 0; c < 5; ++c) s.values.push_back(session.fixPerAtom("spray", tag, c));
     }
     s.values.push_back(session.fixScalar("frame"));
-    for (int k = 0; k < 9; ++k) s.values.push_back(session.fixVector("spray", k));
+    // the fix's whole global vector (fix_spray_coating.h: Output, 10 values)
+    for (int k = 0; k < 10; ++k) s.values.push_back(session.fixVector("spray", k));
+    s.deposited = session.fixVector("spray", 7);  // DEPOSITED
     return s;
 }
 
@@ -79,8 +82,7 @@ TEST(Restart, restarted_run_continues_bit_identically)
         restarted = snapshot(session);
     }
     std::remove(file.c_str());
-    const double deposited = straight.values[straight.values.size() - 2];  // DEPOSITED
-    EXPECT_GT(deposited, 0.0) << "the bed never met the spray: the test would prove little";
+    EXPECT_GT(straight.deposited, 0.0) << "the bed never met the spray: the test would prove little";
     ASSERT_EQ(straight.values.size(), restarted.values.size());
     for (size_t i = 0; i < straight.values.size(); ++i)
         EXPECT_EQ(straight.values[i], restarted.values[i]) << "value " << i;
@@ -113,4 +115,33 @@ TEST(Restart, coating_csv_continues_after_restart)
     EXPECT_EQ(lines[0].rfind("step,", 0), 0u);
     EXPECT_EQ(lines[4].rfind("400,", 0), 0u);
     EXPECT_EQ(lines[5].rfind("500,0.0075,500,", 0), 0u) << lines[5];  // C_m kept across the restart
+}
+
+TEST(Restart, coating_csv_drops_rows_after_an_earlier_checkpoint)
+{
+    // Checkpoint at 300, the first run goes on to 600; continuing from the checkpoint recomputes
+    // 400-600, so the file must not keep the first run's rows after 300 (no step twice).
+    const std::string file = rfbtest::temporaryPath("csv.checkpoint"), csv = rfbtest::temporaryPath("rerun.csv");
+    const std::string spray = "fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.05 halfangle 30 "
+                              "file " + csv + " every 100";
+    {
+        LiggghtsSession session;
+        session.paperSetup(0.1);
+        session.addParticle(1, {0, 0, 0.01}, {0, 0, 0});
+        session.commands({"fix integrate all nve/sphere", spray, "run 300", "write_restart " + file, "run 300"});
+    }
+    {
+        LiggghtsSession session;
+        session.commands({"atom_modify map array", "read_restart " + file, "newton off",
+                          "communicate single vel yes"});
+        session.paperContactLaw();
+        session.commands({"fix integrate all nve/sphere", spray, "run 200"});
+    }
+    std::ifstream in(csv);
+    std::vector<std::string> steps;
+    for (std::string line; std::getline(in, line);) steps.push_back(line.substr(0, line.find(',')));
+    std::remove(file.c_str());
+    std::remove(csv.c_str());
+    const std::vector<std::string> expected{"step", "100", "200", "300", "400", "500"};
+    EXPECT_EQ(steps, expected);
 }

@@ -23,6 +23,8 @@ CASES = {
                     "swirl vessel needs the vessel's rate"),
     # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound
     "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
+    # not a dictionary entry: mpirun -np 2 without -parallel
+    "noParallel": ("minVoidage      0;", "minVoidage      0;", "started on 2 MPI ranks without -parallel"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
@@ -50,15 +52,16 @@ def main():
         open(props, "w").write(text.replace(old, new))
         subprocess.run([a.blockmesh, "-case", case], env=env, capture_output=True, check=True)
         try:
-            r = subprocess.run([os.path.abspath(a.solver), "-case", case], env=env, capture_output=True,
+            launch = ["mpirun", "--allow-run-as-root", "-np", "2"] if a.entry == "noParallel" else []
+            r = subprocess.run(launch + [os.path.abspath(a.solver), "-case", case], env=env, capture_output=True,
                                text=True, errors="replace", timeout=120)
         except subprocess.TimeoutExpired:
             sys.exit("cfdDemFoam hung")
     out = r.stdout + r.stderr
     if r.returncode == 0:
         sys.exit(f"bad {a.entry} accepted")
-    if r.returncode < 0:
-        sys.exit(f"crashed (signal {-r.returncode}) instead of a clean error")
+    if r.returncode < 0 or r.returncode >= 128:  # killed by a signal, directly or through a shell/MPI
+        sys.exit(f"crashed (status {r.returncode}) instead of a clean error")
     if expected not in out:
         sys.exit(f"error does not say '{expected}':\n{out[-1500:]}")
     print(f"ok: exit {r.returncode}: {expected}")
