@@ -53,13 +53,13 @@ add_test(NAME rfb_reduced_coupled_lab_frame_stays_bounded_np1
 set_tests_properties(rfb_reduced_coupled_lab_frame_stays_bounded_np1 PROPERTIES LABELS integration TIMEOUT 900)
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
-foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega overfilledCell noParallel)
+foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega superficialVelocity distributorAxis overfilledCell noParallel)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
             --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
             --entry ${entry})
-  set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration)
+  set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration PROCESSORS 2)
 endforeach()
 
 # The reduced coupled FB case (cases/fb-paper), short, serial and on two ranks: it must stay bounded.

@@ -72,28 +72,28 @@ private_source_list() {
   if [ -f "$sources" ]; then
     awk '
       function flush(  n, m, i, j, U, S, opt) {
-        if (types ~ /(^|[ \t])deb([ \t]|$)/ && enabled != "no" && uris != "" && suites != "") {
+        if (types ~ /(^|[[:blank:]])deb([[:blank:]]|$)/ && enabled != "no" && uris != "" && suites != "") {
           opt = ""
-          if (signed ~ /^\//) { gsub(/[ \t]+/, ",", signed); opt = " [signed-by=" signed "]" }
-          n = split(uris, U, /[ \t]+/); m = split(suites, S, /[ \t]+/)
+          if (signed ~ /^\//) { gsub(/[[:blank:]]+/, ",", signed); opt = " [signed-by=" signed "]" }
+          n = split(uris, U, /[[:blank:]]+/); m = split(suites, S, /[[:blank:]]+/)
           for (i = 1; i <= n; i++) for (j = 1; j <= m; j++)
             print "deb-src" opt " " U[i] " " S[j] (comps == "" ? "" : " " comps)
         }
         types = uris = suites = comps = enabled = signed = ""
       }
-      /^[ \t]*#/ { next }
-      /^[ \t]*$/ { flush(); next }
-      /^[ \t]/   { next }                  # continuation line, e.g. an inline Signed-By key
+      /^[[:blank:]]*#/ { next }
+      /^[[:blank:]]*$/ { flush(); next }
+      /^[[:blank:]]/   { next }                  # continuation line, e.g. an inline Signed-By key
       {
         key = tolower(substr($0, 1, index($0, ":") - 1)); value = substr($0, index($0, ":") + 1)
-        gsub(/^[ \t]+|[ \t]+$/, "", value)
+        gsub(/^[[:blank:]]+|[[:blank:]]+$/, "", value)
         if (key == "types") types = value;  else if (key == "uris") uris = value
         else if (key == "suites") suites = value; else if (key == "components") comps = value
         else if (key == "enabled") enabled = tolower(value); else if (key == "signed-by") signed = value
       }
       END { flush() }' "$sources"
   elif [ -f /etc/apt/sources.list ]; then
-    sed -n 's/^[ \t]*deb[ \t]\+/deb-src /p' /etc/apt/sources.list
+    sed -n 's/^[[:blank:]]*deb[[:blank:]]\+/deb-src /p' /etc/apt/sources.list
   fi
 }
 
@@ -157,7 +157,7 @@ series="$scratch/debian-patches/debian/patches/series"
 if tar -tJf "$download/$debian_tar" | grep -q '^debian/patches/series$'; then
   tar -xJf "$download/$debian_tar" --no-same-owner -C "$scratch/debian-patches" debian/patches ||
     die "extracting debian/patches of $debian_tar failed"
-  for p in $(grep -v '^[ \t]*#' "$series"); do
+  for p in $(grep -v '^[[:blank:]]*#' "$series"); do
     for f in $(sed -n 's|^+++ [^/]*/\([^ \t]*\).*|\1|p' "$scratch/debian-patches/debian/patches/$p"); do
       [ -e "$scratch/$f" ] || die "Debian patch $p changes $f, which this script does not extract"
     done
@@ -185,13 +185,13 @@ say "building lnInclude folders"
 count=0
 # Folders built as libraries (wmake makes their lnInclude) ...
 for files in $(cd "$scratch" && find src applications/solvers -path '*/Make/files' -type f | LC_ALL=C sort); do
-  if grep -q '^[ \t]*LIB[ \t]*=' "$scratch/$files"; then
+  if grep -q '^[[:blank:]]*LIB[[:blank:]]*=' "$scratch/$files"; then
     ln_include "$scratch/${files%/Make/files}"
   fi
 done
 # ... and the header-only folders that an Allwmake links by hand.
 for allwmake in $(cd "$scratch" && find src applications/solvers -name 'Allwmake*' -type f | LC_ALL=C sort); do
-  for folder in $(sed -n 's/^[ \t]*wmakeLnInclude[ \t]\+\(-u[ \t]\+\)\{0,1\}\([^ \t;]*\).*/\2/p' \
+  for folder in $(sed -n 's/^[[:blank:]]*wmakeLnInclude[[:blank:]]\+\(-u[[:blank:]]\+\)\{0,1\}\([^ \t;]*\).*/\2/p' \
                   "$scratch/$allwmake" | sed 's/"//g; s/\${WM_OSTYPE:-POSIX}/POSIX/'); do
     ln_include "$scratch/${allwmake%/*}/$folder"
   done

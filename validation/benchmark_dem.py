@@ -132,7 +132,7 @@ def main():
             steps, atoms, builds = info[(c, n)]
             us = 1e6 * t / (steps * atoms)
             vs_lab = f"{base_lab / t:.2f}x faster" if base_lab and c != "lab-stock" else "-"
-            vs_rot = f"+{100 * (t / base_rot - 1):.1f} %" if base_rot and c.startswith("rotating+") else "-"
+            vs_rot = f"{100 * (t / base_rot - 1):+.1f} %" if base_rot and c.startswith("rotating+") else "-"
             lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} |")
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     open(a.out, "w").write("\n".join(lines) + "\n")

@@ -93,7 +93,7 @@ if [[ -n "$bedG" ]] && awk -v a="$bedG" -v b="$G" 'BEGIN { exit !(a != b) }'; th
     echo "Allrun: warning: the bed $restart was spun up at $bedG G; this run is at $G G"
 fi
 
-omega=$("$PYTHON" -c "import math,sys; sys.path.insert(0,'$COMMON'); import paper_params as p; v=p.read(); print(repr(math.sqrt($G*v['g0']/v['R'])))")
+omega=$("$PYTHON" -c "import sys; sys.path.insert(0, '$COMMON'); import paper_params as p; print(repr(p.omega_for_G($G)))")
 dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
 umfReport=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" --umf "$umf" --filter "$filter") || die "rfb-umf failed"
 u0=$(sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p' <<< "$umfReport")

@@ -19,11 +19,15 @@
 #include "MinimumFluidization.h"
 
 namespace {
+const char* const kUsage =
+    "usage: rfb-umf [--G N] [--radius R] [--diameter D] [--density RHO_P] [--gas-density RHO_F] [--viscosity MU]\n"
+    "               [--multiple M] [--inner-radius R_I] [--voidage EPS] [--filter R_F] [--umf wenyu|annulus]\n"
+    "defaults: G 1 (conventional bed), R 0.06 m, d 2e-3 m, rho_p 1373, rho_f 1.205 kg/m3, mu 1.8e-5 Pa s,\n"
+    "M 1.8, packed bed r_i 0.048 m with voidage 0.4, bag filter 0.02 m, u_mf by Wen & Yu at omega^2 R\n";
+
 [[noreturn]] void usage(const std::string& problem)
 {
-    std::fprintf(stderr, "rfb-umf: %s\nusage: rfb-umf [--G N] [--radius R] [--diameter D] [--density RHO_P] "
-                         "[--gas-density RHO_F] [--viscosity MU] [--multiple M]\n"
-                         "               [--inner-radius R_I] [--voidage EPS] [--filter R_F] [--umf wenyu|annulus]\n", problem.c_str());
+    std::fprintf(stderr, "rfb-umf: %s\n%s", problem.c_str(), kUsage);
     std::exit(2);
 }
 
@@ -44,6 +48,10 @@ int main(int argc, char** argv)
     rfb::FluidizationInput in{2e-3, 1373.0, 1.205, 1.8e-5, 9.81};
     for (int i = 1; i < argc; ++i) {
         const char* option = argv[i];
+        if (!std::strcmp(option, "-h") || !std::strcmp(option, "--help")) {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
         if (i + 1 >= argc) usage(std::string("option ") + option + " needs a value");
         const char* value = argv[++i];
         if (!std::strcmp(option, "--G")) g = number(option, value);

@@ -1,7 +1,7 @@
 Info<< "Reading transportProperties\n" << endl;
 IOdictionary transportProperties
 (
-    IOobject("transportProperties", runTime.constant(), mesh, IOobject::MUST_READ_IF_MODIFIED, IOobject::NO_WRITE)
+    IOobject("transportProperties", runTime.constant(), mesh, IOobject::MUST_READ, IOobject::NO_WRITE)
 );
 // kinematic viscosity and density of the gas (air: 1.5e-5 m2/s, 1.205 kg/m3)
 const dimensionedScalar nu("nu", dimViscosity, transportProperties);

@@ -20,7 +20,16 @@ if (couplingProperties.found("distributor"))
             << exit(FatalIOError);
     }
     const scalar u0 = dist.get<scalar>("superficialVelocity");
+    if (!(u0 > 0))
+    {
+        FatalIOErrorInFunction(dist) << "superficialVelocity " << u0 << " must be > 0 (m/s, radially inward)"
+            << exit(FatalIOError);
+    }
     vector axis(dist.get<vector>("axis"));
+    if (mag(axis) < SMALL)
+    {
+        FatalIOErrorInFunction(dist) << "axis " << axis << " has zero length" << exit(FatalIOError);
+    }
     axis /= mag(axis);
     const point axisOrigin(dist.lookupOrDefault<point>("origin", Zero));
     const word swirl(dist.lookupOrDefault<word>("swirl", "none"));

@@ -13,6 +13,9 @@ import tempfile
 
 from logged_run import run
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common"))
+from foam_fields import read_field  # noqa: E402
+
 D, RHO, MU, U0 = 2e-3, 1.205, 1.8e-5, 0.3
 
 
@@ -76,6 +79,7 @@ def main():
         if args.np > 1:
             run(["/usr/bin/reconstructPar", "-case", case, "-latestTime"], env, os.path.join(case, "log.reconstructPar"))
         layers = layer_pressure(case)
+        voidage = layer_values(case, "voidage")
         progress = [l for l in log.splitlines() if l.startswith("progress:")]
         if args.restart_from and "frozen particles from the restart" not in log:
             sys.exit("the solver did not read the particles from the LIGGGHTS restart")
@@ -90,6 +94,12 @@ def main():
     print(f"model {args.model}, voidage {args.voidage_method}, fluid velocity {args.fluid_velocity}, np {args.np}: eps {eps:.4f}; inside the bed "
           f"dP/L {gradient:.5g} Pa/m, Ergun {ergun:.5g} Pa/m, error {100 * error:.3f} %; inlet-outlet "
           f"{dp:.5g} Pa vs Ergun over 60 mm {0.06 * ergun:.5g} Pa ({100 * whole:.2f} %, the bed ends' jumps)")
+    # The lattice puts 8 particles (whole spheres, for either method) in each bed cell.
+    bed_layers = [k for k in range(20) if 0.02 < 0.0025 + 0.005 * k < 0.08]
+    worst = max(abs(voidage[k] - (eps if k in bed_layers else 1.0)) for k in range(20))
+    print(f"cell voidage: {len(bed_layers)} bed layers at {eps:.12f}, the rest 1: worst deviation {worst:.2e}")
+    if worst > 1e-9:  # the field is written with 10 digits (system/controlDict writePrecision)
+        sys.exit(f"cell voidage off the lattice's {eps:.12f} (or 1 outside the bed) by {worst:.3g}")
     if error > 0.02:
         sys.exit(f"pressure gradient in the bed off Ergun by {100 * error:.2f} % (> 2 %)")
     # Conservation, end to end: solid volume in the cells and drag exchanged both to round-off.
@@ -102,11 +112,14 @@ def main():
 
 def layer_pressure(case):
     """Mean kinematic p of each of the 20 layers of 4 x 4 cells, from the last time written."""
+    return layer_values(case, "p")
+
+
+def layer_values(case, field):
+    """Mean of a scalar field over each of the 20 layers of 4 x 4 cells, last time written."""
     times = [d for d in os.listdir(case) if d.replace(".", "").isdigit() and float(d) > 0]
     latest = max(times, key=float)
-    lines = open(os.path.join(case, latest, "p")).read().split("internalField")[1].splitlines()
-    count = int(lines[1])
-    values = [float(v) for v in lines[3:3 + count]]
+    values = read_field(os.path.join(case, latest, field), 320)
     return [sum(values[16 * k:16 * (k + 1)]) / 16 for k in range(20)]
 
 
