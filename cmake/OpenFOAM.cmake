@@ -1,6 +1,6 @@
-# OpenFOAM v1912 from Debian (DEPENDENCIES.md): the libraries of the installed libopenfoam, the
-# headers from Debian's source package of exactly that version, prepared once in the build tree
-# by scripts/fetch-openfoam-source.sh.
+# OpenFOAM v1912 from Debian (docs/dependencies.md#openfoam-headers-from-the-source-package): the
+# libraries of the installed libopenfoam, the headers from Debian's source package of exactly that
+# version, prepared once in the build tree by scripts/fetch-openfoam-source.sh.
 #
 # Provides
 #   OpenFOAM::OpenFOAM                    interface target: wmake's flags, OpenFOAM/lnInclude,

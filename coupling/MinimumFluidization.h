@@ -2,7 +2,8 @@
 //   Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7,  Ar = d^3 rho_f (rho_p - rho_f) a / mu^2,
 //   u_mf = Re_mf mu / (rho_f d).
 // For the rotating bed the acceleration a is the centrifugal one at the distributor, omega^2 R
-// (DESIGN.md: "u_mf(G)"); for the conventional bed it is g.
+// (docs/design.md#u_mf: the `--umf wenyu` option of the RFB drivers); for the conventional bed it
+// is g.
 #pragma once
 
 namespace rfb {

@@ -113,7 +113,7 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
       cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
       model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
-      statisticsStep_(-1)
+      statisticsStep_(-1), start_(0.0), startAnnounced_(false)
 {
   clock_ = update->get_cur_time();
   if (!atom->radius_flag)
@@ -175,7 +175,7 @@ void FixSprayCoating::parse(int narg, char **arg)
     error->all(FLERR, (std::string("Illegal fix spray/coating command: expected 'cone' first (usage: "
                                    "fix ID group spray/coating ") + usageCone +
                        " [frame FRAME-ID] [model residence | model flux RATE | model shadow RATE NRAYS]"
-                       " [file FILE every N])").c_str());
+                       " [start T] [file FILE every N])").c_str());
   parser.keyword();
   const ConeInput cone = parseCone(parser);
   try {
@@ -202,6 +202,10 @@ void FixSprayCoating::parse(int narg, char **arg)
       } else {
         parser.fail(key, "expects residence, flux or shadow, got '" + name + "'");
       }
+    } else if (strcmp(key, "start") == 0) {
+      // the spray is opened once the bed is fluidized, not while the gas ramps up
+      start_ = parser.number(key, "start T (s, on the fix's clock: the time column of its file)");
+      if (start_ < 0.0) parser.fail(key, "must be >= 0 (s)");
     } else if (strcmp(key, "file") == 0) {
       fileName_ = parser.word(key, "file FILE every N");
       const char *every = parser.word(key, "file FILE every N");
@@ -209,7 +213,7 @@ void FixSprayCoating::parse(int narg, char **arg)
         parser.fail(key, std::string("expects 'every N' after the file name, got '") + every + "'");
       fileEvery_ = static_cast<int>(parser.integer("every", "file FILE every N", 1));
     } else {
-      parser.fail(key, "is unknown (known after the cone: frame model file)");
+      parser.fail(key, "is unknown (known after the cone: frame model start file)");
     }
   }
   if (model_ == SHADOW) shadow_.reset(new rfb::SprayShadow(cone_, rays_));
@@ -280,6 +284,14 @@ void FixSprayCoating::updateZone()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dt = update->dt, t = now();
+  if (t < start_) return;  // spray off: nothing is counted, every particle is outside
+  if (!startAnnounced_) {
+    startAnnounced_ = true;
+    if (comm->me == 0) {
+      if (screen) fprintf(screen, "fix spray/coating: spray on at t = %.9g s (step " BIGINT_FORMAT ")\n", t, update->ntimestep);
+      if (logfile) fprintf(logfile, "fix spray/coating: spray on at t = %.9g s (step " BIGINT_FORMAT ")\n", t, update->ntimestep);
+    }
+  }
   const rfb::SprayCone cone = currentCone();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

@@ -72,6 +72,8 @@ class FixSprayCoating : public Fix {
 
   double clock_;              // simulated time, s (kept in restarts)
   bigint statisticsStep_;
+  double start_;              // s on clock_: the spray is off before (keyword start)
+  bool startAnnounced_;
   double statistics_[NOUTPUT];
 };
 

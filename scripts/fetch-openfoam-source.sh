@@ -1,6 +1,7 @@
 #!/bin/sh
 # Prepare the OpenFOAM v1912 headers that Debian's libopenfoam was built from, inside the build
-# tree (DEPENDENCIES.md): Debian ships the libraries but no headers.
+# tree (docs/dependencies.md#openfoam-headers-from-the-source-package): Debian ships the
+# libraries but no headers.
 #   scripts/fetch-openfoam-source.sh BUILD_DIR [LIBOPENFOAM_VERSION]
 # BUILD_DIR (e.g. build/openfoam-src) receives
 #   download/    the source package as apt fetched it (kept: a re-run downloads nothing)

@@ -19,6 +19,7 @@ from its free surface outward). Reported next to u_mf(Wen & Yu, omega^2 R) of bu
   validation/rfb_umf_ramp.py [--G 10] [--multiple 1.5] [--ramp 1.0] [--run-dir DIR] [--reuse]
 """
 import argparse
+import json
 import math
 import os
 import subprocess
@@ -57,8 +58,9 @@ def main():
         sys.exit("rfb_umf_ramp.py: --ramp and --multiple must be > 0")
     run = os.path.abspath(a.run_dir)
     if not a.reuse:
-        command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", repr(a.G), "--umf-multiple",
-                   repr(a.multiple), "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
+        # --umf wenyu: the ramp's end is scaled by Wen & Yu's u_mf (the default, ramp, is what this measures)
+        command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", repr(a.G), "--umf", "wenyu",
+                   "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
                    "--voidage", a.voidage, "--run-dir", run]
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
@@ -125,6 +127,14 @@ def analyse(run, a):
     text = "\n".join(lines)
     print(text)
     open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
+    # machine-readable, for the case drivers' --umf ramp (written whole, then renamed)
+    result = {"G": a.G, "voidage_method": a.voidage, "filter": r_f, "umf_ramp": reached, "umf_wenyu": umf_wy,
+              "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
+              "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,
+              "bed_inner_radius": r_i, "bed_voidage": eps, "ramp_s": a.ramp, "ramp_end_u0": u_end}
+    with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(run, "umf_ramp.json.tmp"), os.path.join(run, "umf_ramp.json"))
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(u, bed_dp, label=f"cfdDemFoam, bed (inlet - outlet - freeboard), {a.smooth * 1e3:.0f} ms average")

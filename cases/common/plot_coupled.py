@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
+import circulation  # noqa: E402
 from foam_fields import read_field  # noqa: E402
 from postprocess import read_dump  # noqa: E402
 
@@ -29,7 +30,7 @@ R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius;
 def read_case(run):
     """Numbers of the run from its couplingProperties (written by the case driver)."""
     keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
-            "demTimeStep": None}
+            "demTimeStep": None, "coatStart": 0.0, "trackEvery": 0.0}
     for line in open(os.path.join(run, "constant", "couplingProperties")):
         words = line.split("//")[0].replace(";", " ").split()
         if words and words[0] in keys and len(words) > 1:
@@ -113,6 +114,20 @@ def bubbling(run, case, lines):
     fig.tight_layout(); fig.savefig(os.path.join(run, "voidage_map.png"), dpi=120)
 
 
+def paper_circulation(run, period):
+    """The paper's estimator on the 100 tracked particles (cases/common/circulation.py)."""
+    path = os.path.join(run, "VTK-particles", "tracked.txt")
+    case = read_case(run)
+    if not os.path.exists(path):
+        return ["paper's circulation estimator: no VTK-particles/tracked.txt, skipped"]
+    times, cms, _ = circulation.read_tracked(path, case["demTimeStep"])
+    s = circulation.summary(times, cms, circulation.DEFAULT_GAP, period)
+    return [f"mean circulation time (paper's estimator: {s['particles']} particles sampled every "
+            f"{1e3 * s['sampling_s']:.2g} ms, re-entries within {1e3 * s['gap_s']:g} ms merged) {s['mean_s']:.4g} s = "
+            f"{s['mean_over_period']:.3f} vessel periods; median {s['median_s']:.4g} s; {s['intervals']} intervals; "
+            f"{s['never_in_zone']} of them never in the zone"]
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("run")
@@ -149,8 +164,13 @@ def main():
             fig.tight_layout()
             fig.savefig(os.path.join(a.run, "coating_cv.png"), dpi=120)
             last = data[-1]
-            lines += [f"final Cv {last['Cv']}", f"never coated {last['uncoatedFraction']}",
-                      f"mean circulation time {last['meanCirculationTime']} s", f"entries {last['entries']}"]
+            period = 2 * math.pi / a.omega
+            exact = float(last["meanCirculationTime"])
+            lines += [f"spray on from t = {read_case(a.run)['coatStart']:g} s",
+                      f"final Cv {last['Cv']}", f"never coated {last['uncoatedFraction']}",
+                      f"mean circulation time (every DEM step, every re-entry) {exact:.4g} s = "
+                      f"{exact / period:.3f} vessel periods ({period:.4g} s)", f"entries {last['entries']}"]
+            lines += paper_circulation(a.run, period)
     late = [d for ti, d in zip(t, dp) if ti >= 0.5 * t[-1]]
     mean_late = sum(late) / len(late)
     lines = [f"u0 {a.u0} m/s, omega {a.omega} rad/s",

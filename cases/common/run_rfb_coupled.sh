@@ -13,7 +13,7 @@ usage() {
 Usage: Allrun [options]
   --G G              centrifugal acceleration at the wall in g (default 10; paper: 10 20 40)
   --umf-multiple M   superficial gas velocity u0 = M u_mf(G) (default 1.8; paper: 1.8 2.1)
-  --umf wenyu|annulus  which u_mf: Wen & Yu at omega^2 R (default, DESIGN.md) or the packed
+  --umf wenyu|annulus  which u_mf: Wen & Yu at omega^2 R (default, docs/design.md#u_mf) or the packed
                      annulus' (Ergun with U = u0 R / r; 0.81 of Wen & Yu's at 10 G, what a simulated
                      pressure ramp measures: validation/rfb_umf_ramp.py); build/bin/rfb-umf prints both
   --end T            simulated time in s (default: reduced 1.0, full 0.5)
@@ -34,7 +34,7 @@ Usage: Allrun [options]
 USAGE
 }
 
-umf=wenyu ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -42,6 +42,10 @@ while [[ $# -gt 0 ]]; do
         --G) need "$@"; G="$2"; shift 2 ;;
         --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
         --umf) need "$@"; umf="$2"; shift 2 ;;
+        --coat-start) need "$@"; coatStart="$2"; shift 2 ;;
+        --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
+        --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
+        --track-seed) need "$@"; trackSeed="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
         --np) need "$@"; np="$2"; shift 2 ;;
         --model) need "$@"; model="$2"; shift 2 ;;
@@ -60,9 +64,14 @@ done
 [[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
-integer --np "$np"; integer --steps "$steps"
+integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
-[[ "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be wenyu or annulus, got '$umf'"
+[[ "$umf" == ramp || "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be ramp, annulus or wenyu, got '$umf'"
+positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
+[[ -n "$coneHeight" ]] && positive --cone-height "$coneHeight"
+[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
+number --coat-start "$coatStart"
+awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
@@ -95,14 +104,36 @@ fi
 
 omega=$("$PYTHON" -c "import sys; sys.path.insert(0, '$COMMON'); import paper_params as p; print(repr(p.omega_for_G($G)))")
 dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
-umfReport=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" --umf "$umf" --filter "$filter") || die "rfb-umf failed"
+bedDump="$(dirname "$restart")/bed_spunup.dump"
+[[ -f "$bedDump" ]] || die "$bedDump (the spun-up bed's particles) not found next to the restart"
+if [[ -z "$coneHeight" ]]; then  # the paper's: the packed inner bed radius, measured on the spun-up bed
+    coneHeight=$("$PYTHON" -c "import sys; sys.path.insert(0, '$ROOT/cases/rfb-dem'); from postprocess import analyse_bed; print('%.4f' % analyse_bed('$bedDump', $depth, 0.06, 0.001)['r_in'])") ||
+        die "could not read the inner bed radius from $bedDump: give --cone-height"
+fi
+umfArgs=(--umf annulus)
+case "$umf" in
+    wenyu) umfArgs=(--umf wenyu) ;;
+    ramp)
+        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter"
+        if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
+            mkdir -p "$(dirname "$umfCache")"
+            echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
+            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --filter "$filter" \
+                --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
+        fi
+        umfValue=$("$PYTHON" -c "import json, math, sys; v = json.load(open(sys.argv[1]))['umf_ramp']; sys.exit(1) if not math.isfinite(v) else print(repr(v))" "$umfCache/umf_ramp.json") ||
+            die "$umfCache/umf_ramp.json holds no finite umf_ramp: see $umfCache/umf_ramp.png (or use --umf annulus)"
+        echo "Allrun: u_mf measured by the pressure ramp: $umfValue m/s ($umfCache/umf_ramp.json)"
+        umfArgs+=(--umf-value "$umfValue") ;;
+esac
+umfReport=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" "${umfArgs[@]}" --filter "$filter") || die "rfb-umf failed"
 u0=$(sed -n 's/^u0 = .* = \([0-9.e+-]*\) m\/s$/\1/p' <<< "$umfReport")
 grep '^warning' <<< "$umfReport" | sed 's/^/Allrun: rfb-umf: /' || true
 [[ -n "$u0" ]] || die "rfb-umf gave no u0"
 
 labFrame=0 gasOmega=$omega
 [[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
-suffix=""; [[ "$umf" == annulus ]] && suffix="-annulus"
+suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
@@ -112,15 +143,24 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|0.048|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
 fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
 fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
 fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" && mv "$runDir/system/decomposeParDict.tmp" "$runDir/system/decomposeParDict"
 rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
 mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
+# the paper's circulation estimator follows 100 randomly chosen particles (cases/common/circulation.py)
+"$PYTHON" - "$bedDump" "$trackSeed" "$runDir/DEM/tracked.in" <<'PY' || die "could not choose the tracked particles"
+import random, sys
+ids = sorted({int(line.split()[0]) for line in open(sys.argv[1]).read().split("ITEM: ATOMS")[1].splitlines()[1:] if line.strip()})
+random.seed(int(sys.argv[2]))
+chosen = sorted(random.sample(ids, min(100, len(ids))))
+open(sys.argv[3], "w").write("# 100 randomly chosen particles (seed %s) for the paper's circulation estimator\n"
+                             "group tracked id %s\n" % (sys.argv[2], " ".join(map(str, chosen))))
+PY
 
-demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
+demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
 "$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"
 meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
 "$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
@@ -128,6 +168,7 @@ blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh faile
 
 echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
      "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
+echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, spray on at t = $coatStart s"
 start=$(date +%s)
 if [[ "$np" -gt 1 ]]; then
     decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"

@@ -4,6 +4,8 @@
 cylinder.stl  the vessel wall r = R, y in [-depth/2, depth/2] (atom type 2)
 covers.stl    the front and back covers, discs at y = +-depth/2 (atom type 3); not written
               with --periodic (a periodic slice has no covers)
+filter.stl    with --filter RF: the bag filter, a cylinder r = RF over the depth (atom type 2),
+              for the coupled cases' rotating frame, where it moves at -omega x r
 
 The cylinder is a polygon of --ntheta sides (default 240: its inscribed radius is
 R cos(pi/240) = R - 5 um, 0.25 % of a particle diameter; facets 1.6 mm wide), by default one
@@ -105,7 +107,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dir", required=True, help="output folder")
     ap.add_argument("--depth", type=float, default=p["depth0"], help="depth along y, m")
-    ap.add_argument("--periodic", action="store_true", help="periodic slice: cylinder only")
+    ap.add_argument("--periodic", action="store_true", help="periodic slice: no covers")
+    ap.add_argument("--filter", type=float, default=0.0, help="also write filter.stl, a cylinder of this radius (m)")
     ap.add_argument("--ntheta", type=int, default=240, help="sides of the cylinder polygon")
     ap.add_argument("--dy", type=float, default=0.0,
                     help="largest triangle height along y, m (default: one row across the depth)")
@@ -123,6 +126,12 @@ def main():
         cov = disc(R, -h, args.ntheta, dr) + disc(R, h, args.ntheta, dr)
         write_stl(os.path.join(args.dir, "covers.stl"), "covers", cov)
         msg += ", covers.stl %d triangles" % len(cov)
+    if args.filter > 0:
+        if not args.filter < R:
+            sys.exit("make_meshes: --filter %g must be below R = %g" % (args.filter, R))
+        filt = cylinder(args.filter, -h, h, args.ntheta, args.dy if args.dy > 0 else args.depth)
+        write_stl(os.path.join(args.dir, "filter.stl"), "filter", filt)
+        msg += ", filter.stl %d triangles" % len(filt)
     print(msg + " -> " + args.dir)
 
 

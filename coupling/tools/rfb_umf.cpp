@@ -6,7 +6,7 @@
 //   rfb-umf [--G 10] [--radius 0.06] [--diameter 2e-3] [--density 1373] [--gas-density 1.205]
 //           [--viscosity 1.8e-5] [--multiple 1.8] [--inner-radius 0.048] [--voidage 0.4]
 //           [--filter 0.02] [--umf wenyu|annulus]
-// --umf picks the u_mf that --multiple scales: Wen & Yu at omega^2 R (DESIGN.md, the default)
+// --umf picks the u_mf that --multiple scales: Wen & Yu at omega^2 R (docs/design.md#u_mf, the default)
 // or the packed annulus' (which a simulated pressure ramp reproduces: validation/rfb_umf_ramp.py).
 #include <cmath>
 #include <cstdio>
@@ -22,8 +22,10 @@ namespace {
 const char* const kUsage =
     "usage: rfb-umf [--G N] [--radius R] [--diameter D] [--density RHO_P] [--gas-density RHO_F] [--viscosity MU]\n"
     "               [--multiple M] [--inner-radius R_I] [--voidage EPS] [--filter R_F] [--umf wenyu|annulus]\n"
+    "               [--umf-value U]\n"
     "defaults: G 1 (conventional bed), R 0.06 m, d 2e-3 m, rho_p 1373, rho_f 1.205 kg/m3, mu 1.8e-5 Pa s,\n"
-    "M 1.8, packed bed r_i 0.048 m with voidage 0.4, bag filter 0.02 m, u_mf by Wen & Yu at omega^2 R\n";
+    "M 1.8, packed bed r_i 0.048 m with voidage 0.4, bag filter 0.02 m, u_mf by Wen & Yu at omega^2 R;\n"
+    "--umf-value U: u0 = M U with a measured u_mf U (m/s), e.g. from validation/rfb_umf_ramp.py\n";
 
 [[noreturn]] void usage(const std::string& problem)
 {
@@ -44,6 +46,7 @@ double number(const char* option, const char* text)
 int main(int argc, char** argv)
 {
     double g = 1.0, radius = 0.06, multiple = 1.8, innerRadius = 0.048, voidage = 0.4, filter = 0.02;
+    double measured = 0.0;  // m/s; 0: none given
     std::string definition = "wenyu";
     rfb::FluidizationInput in{2e-3, 1373.0, 1.205, 1.8e-5, 9.81};
     for (int i = 1; i < argc; ++i) {
@@ -65,11 +68,13 @@ int main(int argc, char** argv)
         else if (!std::strcmp(option, "--voidage")) voidage = number(option, value);
         else if (!std::strcmp(option, "--filter")) filter = number(option, value);
         else if (!std::strcmp(option, "--umf")) definition = value;
+        else if (!std::strcmp(option, "--umf-value")) measured = number(option, value);
         else usage(std::string("unknown option ") + option);
     }
     if (definition != "wenyu" && definition != "annulus")
         usage("option --umf expects wenyu or annulus, got '" + definition + "'");
     if (definition == "annulus" && g == 1.0) usage("option --umf annulus needs a rotating bed (--G other than 1)");
+    if (measured > 0.0 && g == 1.0) usage("option --umf-value needs a rotating bed (--G other than 1)");
     if (!(voidage < 1.0)) usage("option --voidage expects a value below 1");
     if (!(innerRadius < radius)) usage("option --inner-radius must be below --radius");
     if (!(filter < innerRadius)) usage("option --filter must be below --inner-radius");
@@ -88,6 +93,11 @@ int main(int argc, char** argv)
                     "equal to its weight; %.3f of Wen & Yu's); its free surface moves from %.6g m/s\n",
                     whole, innerRadius, voidage, whole / wenYu, surface);
         if (definition == "annulus") umf = whole;
+        if (measured > 0.0) {
+            umf = measured;
+            std::printf("u_mf = %.6g m/s (given: measured; %.3f of the annulus', %.3f of Wen & Yu's)\n", measured,
+                        measured / whole, measured / wenYu);
+        }
         const rfb::BedExpansion expanded = rfb::expandAnnularBed(bed, rfb::dragErgunWenYu, multiple * umf);
         std::printf("at u0, homogeneously expanded (Ergun / Wen & Yu, paper eqs. 5, 6, 13, 14): inner radius %.4g m, "
                     "surface voidage %.3f; a lone particle is held down to r = %.4g m; filter at %g m\n",

@@ -83,12 +83,8 @@ int main(int argc, char *argv[])
     {
         ++runTime;
 
-        if (distributorPatch >= 0 && distributorRamp > 0)
-        {
-            U.boundaryFieldRef()[distributorPatch] == min(runTime.value()/distributorRamp, 1.0)*distributorInflow;
-        }
-
         particles.evolve(voidage, Ksl, Us, U);
+        setDistributorInflow();  // u0/eps on the face: after the voidage update
         voidagef = fvc::interpolate(voidage);
         phiEps = voidagef*phi;
 

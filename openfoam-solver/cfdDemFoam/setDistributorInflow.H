@@ -2,12 +2,19 @@
 // cylindrical distributor at the superficial velocity u0, radially inward. Swirl `none`: no
 // tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
 // distributor, at vesselOmega (default: the frame's omega; a lab-frame run must give it).
-// In the rotating frame the lab velocity is seen minus omega x r. The patch
-// voidage must be 1 (particle-free plenum), so interstitial = superficial there.
+// In the rotating frame the lab velocity is seen minus omega x r.
+// The patch's voidage says what lies behind the distributor: fixedValue 1 for a particle-free
+// plenum (the FB's rows below the plate), zeroGradient where the bed touches the inlet face (the
+// RFB, whose distributor is the DEM wall). The radial inflow is set interstitial, u0/eps_face, each
+// step, so that the gas volume flux is u0 A whatever the face voidage. With a face voidage of 1 next
+// to a packed cell the fixed-flux pressure extrapolates the face pressure with the gradient of an
+// empty cell (eps^2 smaller), and the Gauss gradient of the first cell row, where the bed sits, lost
+// about 40 % (docs/design.md#bag-filter-and-distributor).
 // rampTime T (s, optional): u0 grows linearly from 0 over T, as an operator opens the valve,
 // instead of hitting the packed bed at once (a sudden start lifts the bed as a plug).
 label distributorPatch = -1;
-vectorField distributorInflow;
+vectorField distributorSuperficial;  // -u0 r/|r|: divided by the face voidage each step
+vectorField distributorCarried;      // swirl and -omega x r: the same at any voidage
 scalar distributorRamp = 0;
 if (couplingProperties.found("distributor"))
 {
@@ -50,25 +57,42 @@ if (couplingProperties.found("distributor"))
             << " must be fixedValue (the solver sets its values)" << exit(FatalIOError);
     }
     const vectorField& Cf = mesh.Cf().boundaryField()[patchi];
-    vectorField inflow(Cf.size());
+    distributorSuperficial.setSize(Cf.size());
+    distributorCarried.setSize(Cf.size());
     forAll(Cf, facei)
     {
         vector r(Cf[facei] - axisOrigin);
         r -= axis*(axis & r);
-        vector lab(-u0*r/mag(r));
-        if (swirl == "vessel") lab += (vesselOmega ^ r);
-        inflow[facei] = lab - (omega.value() ^ r);  // frame velocity (omega 0: lab)
+        distributorSuperficial[facei] = -u0*r/mag(r);
+        vector carried(Zero);
+        if (swirl == "vessel") carried += (vesselOmega ^ r);
+        distributorCarried[facei] = carried - (omega.value() ^ r);  // frame velocity (omega 0: lab)
     }
     distributorPatch = patchi;
-    distributorInflow = inflow;
     distributorRamp = dist.lookupOrDefault<scalar>("rampTime", 0);
     if (distributorRamp < 0)
     {
         FatalIOErrorInFunction(dist) << "rampTime must be >= 0" << exit(FatalIOError);
     }
-    const scalar share = distributorRamp > 0 ? min(runTime.value()/distributorRamp, 1.0) : 1.0;
-    U.boundaryFieldRef()[patchi] == share*inflow;
+    const word voidageType(voidage.boundaryField()[patchi].type());
     Info<< "cfdDemFoam: distributor " << patchName << ": u0 = " << u0 << " m/s inward, swirl " << swirl
         << (rotating ? ", seen from the rotating frame" : "")
-        << ", ramped over " << distributorRamp << " s" << endl;
+        << ", ramped over " << distributorRamp << " s, face voidage " << voidageType << endl;
 }
+
+// The distributor's inflow at time t for the current face voidage (call after the voidage update).
+auto setDistributorInflow = [&]()
+{
+    if (distributorPatch < 0) return;
+    const scalar share = distributorRamp > 0 ? min(runTime.value()/distributorRamp, 1.0) : 1.0;
+    const scalarField& faceVoidage = voidage.boundaryField()[distributorPatch];
+    if (gMin(faceVoidage) <= 0)
+    {
+        FatalErrorInFunction
+            << "voidage <= 0 on the distributor patch " << mesh.boundary()[distributorPatch].name()
+            << " at time " << runTime.timeName() << ": the inflow u0/eps is undefined" << exit(FatalError);
+    }
+    U.boundaryFieldRef()[distributorPatch] ==
+        share*(distributorSuperficial/faceVoidage + distributorCarried);
+};
+setDistributorInflow();

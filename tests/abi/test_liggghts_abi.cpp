@@ -1,4 +1,5 @@
-// The LIGGGHTS headers we compile against must describe the library we link (DEPENDENCIES.md):
+// The LIGGGHTS headers we compile against must describe the library we link
+// (docs/dependencies.md#abi-rules):
 // a class that is larger or smaller in libliggghts than in /usr/include/liggghts means our
 // fixes read the wrong members. The library allocates its objects with the global operator
 // new, which this test replaces to record each allocation's size; every object the library

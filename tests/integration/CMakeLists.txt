@@ -11,7 +11,8 @@ target_link_libraries(rfbLiggghtsTests PRIVATE rfbLiggghtsStyles GTest::gtest)
 set_target_properties(rfbLiggghtsTests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(rfbLiggghtsTests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 
-# Header/library layout check (DEPENDENCIES.md): fails when libliggghts and its headers part.
+# Header/library layout check (docs/dependencies.md#abi-rules): fails when libliggghts and its
+# headers part.
 add_executable(rfbLiggghtsAbiTest ${PROJECT_SOURCE_DIR}/tests/abi/test_liggghts_abi.cpp mpi_gtest_main.cpp)
 target_link_libraries(rfbLiggghtsAbiTest PRIVATE rfbLiggghtsStyles GTest::gtest)
 add_test(NAME liggghts_headers_match_library COMMAND rfbLiggghtsAbiTest)

@@ -144,3 +144,22 @@ TEST(FixSprayCoating, file_writes_csv_time_series)
     // step 100: C_m = 100 and 0 -> mean 50, std 50, Cv 1, half never coated.
     EXPECT_EQ(last.rfind("100,0.0015,50,50,1,0.5,", 0), 0u) << last;
 }
+
+TEST(FixSprayCoating, start_keyword_counts_only_the_steps_after_the_spray_opens)
+{
+    // A particle at rest in the zone for 100 steps of dt = 1.5e-5 s; the spray opens at 40 dt:
+    // the steps ending at t >= 40 dt count, 61 of them.
+    LiggghtsSession session;
+    session.paperSetup(0.1);
+    session.addParticle(1, {0, 0, 0.01}, {0, 0, 0});
+    const double dt = rfbtest::timeStep;
+    std::ostringstream start;
+    start.precision(17);
+    start << 39.5 * dt;  // half a step early: t = k dt is not exact in floating point
+    session.commands({"fix integrate all nve/sphere",
+                      std::string("fix spray all spray/coating ") + paperCone + " start " + start.str(),
+                      "run 100"});
+    EXPECT_EQ(session.fixPerAtom("spray", 1, COATING), 61.0);
+    EXPECT_EQ(session.fixPerAtom("spray", 1, PASSES), 1.0);
+    EXPECT_NEAR(session.fixPerAtom("spray", 1, TIME_IN_ZONE), 61 * dt, 1e-12);
+}

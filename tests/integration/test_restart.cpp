@@ -73,7 +73,8 @@ TEST(Restart, restarted_run_continues_bit_identically)
         LiggghtsSession session;
         session.command("atom_modify map array");  // not kept in restart files
         session.command("read_restart " + file);
-        // property/global fixes are not restored by read_restart (DEPENDENCIES.md): re-issue.
+        // property/global fixes are not restored by read_restart: re-issue
+        // (docs/dependencies.md#liggghts-at-run-time).
         session.commands({"newton off", "atom_modify sort 0 0", "neighbor 0.0005 bin", "neigh_modify delay 0",
                           "communicate single vel yes"});
         session.paperContactLaw();

@@ -45,7 +45,7 @@ TEST(CirculationTally, first_entry_counts_but_has_no_interval)
 TEST(ContactParameters, paper_derived_numbers)
 {
     const double m = rfb::sphereMass(2e-3, 1373.0);
-    EXPECT_NEAR(m, 5.75e-6, 0.005e-6);                         // DESIGN.md
+    EXPECT_NEAR(m, 5.75e-6, 0.005e-6);                         // docs/design.md#derived-numbers
     EXPECT_NEAR(rfb::vibrationPeriod(m, 5000.0), 2.13e-4, 0.005e-4);  // paper eq. 17
     // paper eq. 18 at the 40 G wall speed, by hand: sqrt(pi 2e-3 1373 / 30000) 4.85 = 0.0822.
     // The paper says k = 5000 N/m keeps delta/d below 5 %; its own eq. 18 gives 8.2 %

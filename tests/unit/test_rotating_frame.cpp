@@ -19,7 +19,7 @@ double distance(const Vector3& a, const Vector3& b) { return rfb::norm(a - b); }
 
 TEST(RotatingFrame, omega_for_paper_gravity_levels)
 {
-    EXPECT_NEAR(omegaForG(10.0), 40.4, 0.05);  // DESIGN.md: 10 G -> 40.4 rad/s
+    EXPECT_NEAR(omegaForG(10.0), 40.4, 0.05);  // docs/design.md#derived-numbers: 10 G -> 40.4 rad/s
     EXPECT_NEAR(omegaForG(40.0), 80.9, 0.05);
 }
 
