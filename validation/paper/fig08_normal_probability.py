@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Paper Fig. 8: the C_m distribution at 40 G, 2.1 u_mf at several coating times on a normal
+probability plot. Asserted at the end: no particle uncoated, and the probability plot straight
+(R^2 of C_m against the normal quantiles >= 0.99).
+
+  validation/paper/fig08_normal_probability.py [--quick] [--end 5.3]"""
+import argparse
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy import stats  # noqa: E402
+
+import paper_runs as pr  # noqa: E402
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    pr.quick_argument(p)
+    p.add_argument("--end", type=float, default=5.3)
+    a = p.parse_args()
+    folder = pr.rfb("rfb-G40-2.1umf", 40, 2.1, a.end, a.quick)
+    snaps = pr.coating_snapshots(folder)
+    picks = [snaps[int(k * (len(snaps) - 1) / 4)] for k in range(1, 5)]
+    fig, ax = plt.subplots(figsize=(6, 5))
+    rows, r2 = [], {}
+    for t, cm in picks:
+        (q, ordered), (slope, intercept, r) = stats.probplot(cm, dist="norm")
+        r2[t] = r * r
+        ax.plot(ordered, q, ".", ms=2, label=f"t = {t:.2f} s (R^2 {r * r:.4f})")
+        rows.append([f"{t:.4g}", f"{cm.mean():.6g}", f"{cm.std():.6g}", f"{cm.std() / cm.mean():.5g}",
+                     f"{np.mean(cm == 0):.5g}", f"{r * r:.6f}"])
+    t_end, cm_end = picks[-1]
+    items = [pr.item("no particle uncoated at the end", f"{int(np.sum(cm_end == 0))} of {len(cm_end)}",
+                     np.sum(cm_end == 0) == 0, paper="none uncoated"),
+             pr.item("normal probability plot straight at the end (R^2 >= 0.99)", f"{r2[t_end]:.4f}",
+                     r2[t_end] >= 0.99, paper="straight")]
+    ax.set_xlabel("C_m (DEM steps in the zone)"); ax.set_ylabel("normal quantile")
+    ax.set_title("Fig. 8: RFB 40 G, 2.1 u_mf, reduced slice"); ax.legend(fontsize=8)
+    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig08.png", dpi=120)
+    sys.exit(pr.write_result("fig08", items, rows, ["time", "mean_cm", "std_cm", "cv", "never_coated", "r2"],
+                             a.quick, sys.argv, {"40G-2.1umf": folder}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,53 @@
+#!/usr/bin/python3
+"""Paper Fig. 11: mean circulation time against G (1.8 u_mf) with its least-squares line.
+Asserted: it falls with G (slope < 0), by both estimators: the exact per-step statistic of fix
+spray/coating (every re-entry) and the paper's (100 tracked particles, cases/common/circulation.py).
+Reported: each against the paper's 0.68 s at 10 G, and divided by the vessel period.
+Uses the runs of fig10_cv_G.py (made when missing).
+
+  validation/paper/fig11_circulation_G.py [--quick] [--end 5.3]"""
+import argparse
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import paper_runs as pr  # noqa: E402
+from fig10_cv_G import GS, runs_for  # noqa: E402
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    pr.quick_argument(p)
+    p.add_argument("--end", type=float, default=5.3)
+    a = p.parse_args()
+    runs = runs_for(a.quick, a.end)
+    rows, exact, paper = [], [], []
+    for G, folder in runs.items():
+        e, s = pr.circulation_times(folder)
+        exact.append(e); paper.append(s["mean_s"])
+        rows.append([G, f"{e:.5g}", f"{s['mean_s']:.5g}", f"{s['median_s']:.5g}", f"{s['period_s']:.5g}",
+                     f"{e / s['period_s']:.4g}", f"{s['mean_over_period']:.4g}", s["intervals"]])
+    items = []
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for name, values in (("every DEM step (exact)", exact), ("paper's estimator", paper)):
+        slope, intercept = np.polyfit(GS, values, 1)
+        items.append(pr.item(f"mean circulation time falls with G ({name}): least-squares slope", f"{slope:.3g} s/G",
+                             slope < 0, paper="falls with G"))
+        ax.plot(GS, values, "o", label=name)
+        ax.plot(GS, [slope * g + intercept for g in GS], ":")
+    items.append(pr.item("mean circulation time at 10 G, paper's estimator (s)", f"{paper[0]:.3f}", True,
+                         paper=pr.PAPER_CIRCULATION["RFB 10 G"],
+                         note=f"ratio ours/paper {paper[0] / pr.PAPER_CIRCULATION['RFB 10 G']:.2f}; reported, not asserted"))
+    ax.set_xlabel("G"); ax.set_ylabel("mean circulation time (s)"); ax.set_title("Fig. 11: RFB 1.8 u_mf, reduced slice")
+    ax.axhline(pr.PAPER_CIRCULATION["RFB 10 G"], color="k", ls="--", lw=0.8, label="paper, 10 G: 0.68 s")
+    ax.legend(fontsize=8); fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig11.png", dpi=120)
+    sys.exit(pr.write_result("fig11", items, rows, ["G", "exact_mean_s", "paper_mean_s", "paper_median_s", "period_s",
+                                                     "exact_over_period", "paper_over_period", "intervals"],
+                             a.quick, sys.argv, {f"{G}G": f for G, f in runs.items()}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,157 @@
+"""Shared by the figure scripts of validation/paper/: runs of the coupled cases (reused when
+complete, so that the set can be made over several sittings), readers of their outputs, the
+paper's numbers, and the machine-readable result of a figure.
+
+A run is one case driver call into validation/run/paper/<name>/ (quick mode:
+validation/run/paper-quick/<name>/); it counts as complete when its summary.txt exists (the
+driver writes it last) and its options file matches, else it is run again from the start."""
+import csv
+import datetime
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
+sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
+import circulation  # noqa: E402
+import paper_params  # noqa: E402
+from postprocess import read_dump  # noqa: E402
+
+# Nakamura, Iwasaki & Watano (2006): mean circulation times of the text and Fig. 11/13
+PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
+QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
+
+
+def run_folder(name, quick):
+    return os.path.join(ROOT, "validation", "run", "paper-quick" if quick else "paper", name)
+
+
+def run_case(name, driver, options, quick):
+    """Run `driver` (path under cases/) with `options` into the run folder `name`, unless a
+    complete run with the same options is there. Returns the folder."""
+    folder = run_folder(name, quick)
+    stamp = os.path.join(folder, "paper_run_options.json")
+    if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp):
+        if json.load(open(stamp)) == options:
+            print(f"paper: {name}: complete, reused ({folder})", flush=True)
+            return folder
+    command = [os.path.join(ROOT, "cases", driver)] + options + ["--run-dir", folder]
+    print("paper: " + " ".join(command), flush=True)
+    started = datetime.datetime.now()
+    if subprocess.run(command).returncode != 0:
+        sys.exit(f"paper: the run {name} failed: see {folder}")
+    with open(stamp + ".tmp", "w") as f:
+        json.dump(options, f)
+    os.replace(stamp + ".tmp", stamp)
+    print(f"paper: {name} took {(datetime.datetime.now() - started).total_seconds():.0f} s", flush=True)
+    return folder
+
+
+def rfb(name, G, multiple, end, quick, full=False, extra=()):
+    options = ["--G", repr(G), "--umf-multiple", repr(multiple), "--end", repr(QUICK_END if quick else end)]
+    return run_case(name, "rfb-paper/Allrun" if full else "rfb-reduced/Allrun", options + list(extra), quick)
+
+
+def coating(folder):
+    """The coating CSV of a run as arrays, rows from the spray start on."""
+    path = os.path.join(folder, "postProcessing", "coating.csv")
+    if not os.path.exists(path):
+        path = os.path.join(folder, "coating.csv")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    start = case_value(folder, "coatStart", 0.0)
+    data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+    keep = data["time"] > start + 1e-9
+    return {k: v[keep] for k, v in data.items()}, start
+
+
+def case_value(folder, key, default=None):
+    path = os.path.join(folder, "constant", "couplingProperties")
+    for line in open(path):
+        words = line.split("//")[0].replace(";", " ").split()
+        if len(words) > 1 and words[0] == key:
+            return float(words[1])
+    return default
+
+
+def period(folder):
+    return 2 * math.pi / case_value(folder, "vesselOmega")
+
+
+def circulation_times(folder):
+    """(exact per-step mean, paper's estimator summary) of a run."""
+    data, _ = coating(folder)
+    times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"),
+                                             case_value(folder, "demTimeStep"))
+    return float(data["meanCirculationTime"][-1]), circulation.summary(times, cms, circulation.DEFAULT_GAP,
+                                                                       period(folder))
+
+
+def coating_snapshots(folder):
+    """(time since the spray start, C_m per particle) of every text dump of the run."""
+    dt = case_value(folder, "demTimeStep")
+    start = case_value(folder, "coatStart", 0.0)
+    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
+                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+    out = []
+    for step, name in dumps:
+        t = (step - dumps[0][0]) * dt - start
+        if t > 0:
+            out.append((t, read_dump(os.path.join(folder, "VTK-particles", name))["f_spray[1]"]))
+    return out
+
+
+def git_commit():
+    try:
+        return subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
+                              text=True).stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def item(name, value, passed, paper=None, note=""):
+    return {"item": name, "value": value, "paper": paper, "pass": bool(passed), "note": note}
+
+
+def out_dir(quick):
+    d = os.path.join(ROOT, "validation", "run", "paper-quick") if quick else os.path.join(ROOT, "validation", "results", "paper")
+    os.makedirs(d, exist_ok=True)
+    return d
+
+
+def write_result(figure, items, rows, header, quick, argv, runs):
+    """figNN.json (the asserted items, pass/fail, with the command, commit and date) and figNN.csv
+    (the numbers), written whole then renamed. Returns the exit status: in quick mode the items are
+    evaluated but not asserted (a short run shows no trend), so only a failed run fails."""
+    d = out_dir(quick)
+    with open(os.path.join(d, figure + ".csv.tmp"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(os.path.join(d, figure + ".csv.tmp"), os.path.join(d, figure + ".csv"))
+    result = {"figure": figure, "quick": quick, "command": " ".join(["/usr/bin/python3"] + argv),
+              "commit": git_commit(), "date": datetime.date.today().isoformat(),
+              "runs": {k: os.path.relpath(v, ROOT) for k, v in runs.items()}, "items": items}
+    with open(os.path.join(d, figure + ".json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(d, figure + ".json.tmp"), os.path.join(d, figure + ".json"))
+    for it in items:
+        print(f"{figure}: {'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}"
+              + (f" (paper: {it['paper']})" if it["paper"] is not None else "") + (f"; {it['note']}" if it["note"] else ""))
+    failed = [it for it in items if not it["pass"]]
+    if quick:
+        print(f"{figure}: quick mode: {len(items)} items evaluated, not asserted; wrote {d}")
+        return 0
+    print(f"{figure}: {len(items) - len(failed)} of {len(items)} items hold; wrote {d}")
+    return 1 if failed else 0
+
+
+def quick_argument(parser):
+    parser.add_argument("--quick", action="store_true",
+                        help=f"runs of {QUICK_END} s into validation/run/paper-quick/: checks the pipeline, asserts nothing")
