@@ -53,7 +53,7 @@ add_test(NAME rfb_reduced_coupled_lab_frame_stays_bounded_np1
 set_tests_properties(rfb_reduced_coupled_lab_frame_stays_bounded_np1 PROPERTIES LABELS integration TIMEOUT 900)
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
-foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega superficialVelocity distributorAxis overfilledCell noParallel)
+foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}

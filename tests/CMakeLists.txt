@@ -8,6 +8,10 @@ add_executable(rfbUnitTests
   unit/test_bed_expansion.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
+# the paper's circulation estimator (cases/common/circulation.py) against hand-built series
+add_test(NAME circulation_estimator_matches_hand_built_series
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_circulation_estimator.py)
+set_tests_properties(circulation_estimator_matches_hand_built_series PROPERTIES LABELS unit)
 
 if(RFB_WITH_LIGGGHTS)
   add_subdirectory(integration)
@@ -35,3 +39,14 @@ add_test(NAME rfb_umf_from_pressure_ramp_matches_packed_annulus
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_umf_ramp.py --check
           --run-dir ${CMAKE_BINARY_DIR}/validation/rfb_umf_ramp)
 set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIES LABELS validation TIMEOUT 3600)
+
+# The paper's figures (validation/paper/): quick mode, 0.6 s runs that check the pipeline end to
+# end (runs, readers, plots, results); the trends are asserted by the full runs only.
+foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb)
+  add_test(NAME paper_${figure}_quick
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
+  set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
+endforeach()
+add_test(NAME coupled_lab_and_rotating_frames_agree_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
+set_tests_properties(coupled_lab_and_rotating_frames_agree_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)

@@ -30,7 +30,7 @@ R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius;
 def read_case(run):
     """Numbers of the run from its couplingProperties (written by the case driver)."""
     keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
-            "demTimeStep": None, "coatStart": 0.0, "trackEvery": 0.0}
+            "demTimeStep": None, "coatStart": 0.0, "trackEvery": 0.0, "sprayOn": 0.0, "clockOrigin": 0.0}
     for line in open(os.path.join(run, "constant", "couplingProperties")):
         words = line.split("//")[0].replace(";", " ").split()
         if words and words[0] in keys and len(words) > 1:
@@ -125,7 +125,7 @@ def paper_circulation(run, period):
     return [f"mean circulation time (paper's estimator: {s['particles']} particles sampled every "
             f"{1e3 * s['sampling_s']:.2g} ms, re-entries within {1e3 * s['gap_s']:g} ms merged) {s['mean_s']:.4g} s = "
             f"{s['mean_over_period']:.3f} vessel periods; median {s['median_s']:.4g} s; {s['intervals']} intervals; "
-            f"{s['never_in_zone']} of them never in the zone"]
+            f"{s['never_in_zone']} of the tracked particles never in the zone"]
 
 
 def main():
@@ -156,17 +156,20 @@ def main():
     if os.path.exists(coating):
         with open(coating) as f:
             data = list(csv.DictReader(f))
+        spray_on = read_case(a.run)["sprayOn"]
+        data = [r for r in data if float(r["time"]) >= spray_on - 1e-9]  # before it nothing is coated
         if data:
             fig, ax = plt.subplots(figsize=(7, 4))
-            ax.plot([float(r["time"]) for r in data], [float(r["Cv"]) for r in data])
-            ax.set_xlabel("t (s)")
+            ax.plot([float(r["time"]) - spray_on for r in data], [float(r["Cv"]) for r in data])
+            ax.set_xlabel("coating time (s, from the spray start)")
             ax.set_ylabel("Cv of C_m (eq. 19)")
             fig.tight_layout()
             fig.savefig(os.path.join(a.run, "coating_cv.png"), dpi=120)
             last = data[-1]
             period = 2 * math.pi / a.omega
             exact = float(last["meanCirculationTime"])
-            lines += [f"spray on from t = {read_case(a.run)['coatStart']:g} s",
+            lines += [f"spray on from t = {read_case(a.run)['coatStart']:g} s of the coupled run; coating time "
+                      f"{float(last['time']) - spray_on:.4g} s",
                       f"final Cv {last['Cv']}", f"never coated {last['uncoatedFraction']}",
                       f"mean circulation time (every DEM step, every re-entry) {exact:.4g} s = "
                       f"{exact / period:.3f} vessel periods ({period:.4g} s)", f"entries {last['entries']}"]

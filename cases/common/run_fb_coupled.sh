@@ -43,6 +43,9 @@ Usage: Allrun [options]
   --cone-height H    spray cone height in m: apex H above the settled bed surface, pointing
                      down to it (default 0.048, the RFB's cone)
   --half-angle DEG   spray cone half-angle (default 30)
+  --coat-start T     the spray opens at T s, once the bed is fluidized (default: ramp + 0.2 s)
+  --track-seed N     seed of the choice of the 100 particles whose C_m(t) the paper's circulation
+                     estimator samples every 1.5 ms (VTK-particles/tracked.txt; default 1)
   --write T          field write interval in s (default: reduced 0.02, full 0.05)
   --dump-every N     DEM steps between particle dumps (default: reduced 2000, full 6000)
   --run-dir DIR      output folder (default run/<variant>-<M>umf inside the case)
@@ -52,7 +55,7 @@ USAGE
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
-write="" dumpEvery="" runDir="" settleDir=""
+write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --case) need "$@"; caseDir="$2"; shift 2 ;;
@@ -77,6 +80,8 @@ while [[ $# -gt 0 ]]; do
         --plenum) need "$@"; plenum="$2"; shift 2 ;;
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
+        --coat-start) need "$@"; coatStart="$2"; shift 2 ;;
+        --track-seed) need "$@"; trackSeed="$2"; shift 2 ;;
         --write) need "$@"; write="$2"; shift 2 ;;
         --dump-every) need "$@"; dumpEvery="$2"; shift 2 ;;
         --run-dir) need "$@"; runDir="$2"; shift 2 ;;
@@ -94,7 +99,10 @@ awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle m
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=2.0 || end=5.0; }
-positive --end "$end"
+positive --end "$end"; integer --track-seed "$trackSeed"
+[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
+number --coat-start "$coatStart"
+awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 [[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }
 positive --write "$write"
 write=$("$PYTHON" -c "print(min(float('$write'), float('$end')))")  # at least the last time is written
@@ -158,6 +166,9 @@ info="$(dirname "$restart")/run_info.txt"
 [[ "$settleOnly" == 1 ]] && { echo "Allrun: --settle-only: done ($info)"; exit 0; }
 depth=$(key depth "$info"); periodic=$(key periodic "$info"); rheight=$(key height "$info")
 bedHeight=$(key bed_height "$info"); N=$(key N "$info"); settleT=$(key settle "$info")
+# the DEM clock (and fix spray/coating's) continues from the settle: the coupled run starts at it
+clockOrigin="${settleT:-0}"
+sprayOn=$("$PYTHON" -c "print('%.9g' % (float('$clockOrigin') + float('$coatStart')))")
 [[ -n "$depth" && -n "$periodic" && -n "$rheight" && -n "$bedHeight" && -n "$N" ]] ||
     die "$info lacks one of depth= periodic= height= bed_height= N="
 [[ "$heightSet" == 1 ]] && ! same "$height" "$rheight" && die "--height $height differs from the restart's box height $rheight"
@@ -172,11 +183,7 @@ umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
 [[ -n "$u0" && -n "$umf" ]] || die "rfb-umf gave no u0 / u_mf"
 
 # ---- 2. coupled run
-if awk -v r="$ramp" 'BEGIN { exit !(r > 0) }'; then
-    inletU="type uniformFixedValue; uniformValue table ((0 (0 0 0)) ($ramp (0 0 $u0))); value uniform (0 0 0);"
-else
-    inletU="type fixedValue; value uniform (0 0 $u0);"
-fi
+inletU="type fixedValue; value uniform (0 0 0);"  # set by the solver (couplingProperties/distributor)
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
@@ -186,7 +193,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|" \
+        -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@RAMP@|$ramp|" \
         -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
 fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
@@ -194,6 +201,9 @@ fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
 for f in system/decomposeParDict 0/U; do fill "$runDir/$f" > "$runDir/$f.tmp" && mv "$runDir/$f.tmp" "$runDir/$f"; done
 rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
 mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
+settledDump="$(dirname "$restart")/bed_settled.dump"
+[[ -f "$settledDump" ]] || die "$settledDump (the settled bed's particles) not found next to the restart"
+"$PYTHON" "$COMMON/choose_tracked.py" "$settledDump" "$trackSeed" "$runDir/DEM/tracked.in" || die "could not choose the tracked particles"
 cat > "$runDir/run_info.txt" <<EOF
 variant=$variant
 N=$N
@@ -218,6 +228,8 @@ dt=$dt
 cone_height=$coneHeight
 half_angle=$halfAngle
 plenum=$plenum
+coat_start=$coatStart
+track_seed=$trackSeed
 EOF
 
 meshArgs=(--depth "$depth" --height "$height" --cell "$cell" --plenum "$plenum"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)

@@ -98,6 +98,9 @@ info="$(dirname "$restart")/run_info.txt"
 depth=$(sed -n 's/^depth=//p' "$info"); periodic=$(sed -n 's/^periodic=//p' "$info")
 [[ -n "$depth" && -n "$periodic" ]] || die "$info lacks depth= or periodic="
 bedG=$(sed -n 's/^G=//p' "$info")
+# the DEM clock (and fix spray/coating's) continues from the spin-up: the coupled run starts at it
+clockOrigin=$(sed -n 's/^spinup=//p' "$info"); [[ -n "$clockOrigin" ]] || clockOrigin=0
+sprayOn=$("$PYTHON" -c "print('%.9g' % (float('$clockOrigin') + float('$coatStart')))")
 if [[ -n "$bedG" ]] && awk -v a="$bedG" -v b="$G" 'BEGIN { exit !(a != b) }'; then
     echo "Allrun: warning: the bed $restart was spun up at $bedG G; this run is at $G G"
 fi
@@ -143,7 +146,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
 fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
 fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
@@ -151,14 +154,7 @@ fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" &
 rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
 mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
 # the paper's circulation estimator follows 100 randomly chosen particles (cases/common/circulation.py)
-"$PYTHON" - "$bedDump" "$trackSeed" "$runDir/DEM/tracked.in" <<'PY' || die "could not choose the tracked particles"
-import random, sys
-ids = sorted({int(line.split()[0]) for line in open(sys.argv[1]).read().split("ITEM: ATOMS")[1].splitlines()[1:] if line.strip()})
-random.seed(int(sys.argv[2]))
-chosen = sorted(random.sample(ids, min(100, len(ids))))
-open(sys.argv[3], "w").write("# 100 randomly chosen particles (seed %s) for the paper's circulation estimator\n"
-                             "group tracked id %s\n" % (sys.argv[2], " ".join(map(str, chosen))))
-PY
+"$PYTHON" "$COMMON/choose_tracked.py" "$bedDump" "$trackSeed" "$runDir/DEM/tracked.in" || die "could not choose the tracked particles"
 
 demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
 "$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"

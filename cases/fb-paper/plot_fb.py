@@ -88,7 +88,8 @@ def main():
     mesh = json.load(open(os.path.join(run, "mesh.json")))
     N, depth, W = int(info["N"]), float(info["depth"]), 2.0 * par["R"]
     u0, umf, Hbed = float(info["u0"]), float(info["umf"]), float(info["bed_height"])
-    t0 = float(info.get("settle", 0.0))  # the DEM's clock starts at the settle's end
+    # the DEM's clock starts at the settle's end; coating time counts from the spray start
+    t0 = float(info.get("settle", 0.0)) + float(info.get("coat_start", 0.0))
     dt = float(info.get("dt", par["dt"]))
     area = W * depth
     weight = N * par["mp"] * par["g0"] / area
@@ -133,7 +134,10 @@ def main():
     # ---- coating
     coating = os.path.join(run, "postProcessing", "coating.csv")
     if os.path.exists(coating):
-        data = list(csv.DictReader(open(coating)))
+        data = [r for r in csv.DictReader(open(coating)) if float(r["time"]) >= t0 - 1e-9]
+        if not data:
+            lines.append("coating: the spray opens at t = %s s of the coupled run, after this run's end"
+                         % info.get("coat_start", "0"))
         if data:
             tc = np.array([float(r["time"]) for r in data]) - t0
             cv = np.array([float(r["Cv"]) for r in data])

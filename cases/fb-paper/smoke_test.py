@@ -34,7 +34,8 @@ def main():
     try:
         settle, run = os.path.join(work, "settle"), os.path.join(work, "coupled")
         cmd = [os.path.join(HERE, "Allrun"), "--reduced", "--settle", str(a.settle), "--settle-dir", settle,
-               "--end", str(a.end), "--np", str(a.np), "--run-dir", run, "--write", str(a.end), "--ramp", "0"]
+               "--end", str(a.end), "--np", str(a.np), "--run-dir", run, "--write", str(a.end), "--ramp", "0",
+               "--coat-start", "0"]  # the spray on at once: the coating outputs are checked too
         r = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=1500)
         open(os.path.join(work, "log.Allrun"), "w").write(r.stdout + r.stderr)
         if r.returncode != 0:

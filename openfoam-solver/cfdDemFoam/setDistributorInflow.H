@@ -1,19 +1,21 @@
 // Distributor inflow (couplingProperties/distributor, optional): gas enters through the
-// cylindrical distributor at the superficial velocity u0, radially inward. Swirl `none`: no
+// distributor at the superficial velocity u0: radially inward through a cylindrical one (`axis`,
+// the RFB's), or along `direction` through a flat one (the FB's plate). Swirl `none`: no
 // tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
 // distributor, at vesselOmega (default: the frame's omega; a lab-frame run must give it).
 // In the rotating frame the lab velocity is seen minus omega x r.
-// The patch's voidage says what lies behind the distributor: fixedValue 1 for a particle-free
-// plenum (the FB's rows below the plate), zeroGradient where the bed touches the inlet face (the
-// RFB, whose distributor is the DEM wall). The radial inflow is set interstitial, u0/eps_face, each
-// step, so that the gas volume flux is u0 A whatever the face voidage. With a face voidage of 1 next
-// to a packed cell the fixed-flux pressure extrapolates the face pressure with the gradient of an
-// empty cell (eps^2 smaller), and the Gauss gradient of the first cell row, where the bed sits, lost
-// about 40 % (docs/design.md#bag-filter-and-distributor).
+// The inflow is set interstitial, u0/eps_face, every step after the voidage update, so that the
+// gas volume flux is u0 A whatever the patch's voidage says lies behind the distributor: 1 for a
+// particle-free plenum (fixedValue 1, or zeroGradient over plenum rows), the bed's own where it
+// touches the inlet face (zeroGradient: the RFB, whose distributor is the DEM wall). A face
+// voidage of 1 next to a packed cell, with the pressure condition extrapolating the face gradient
+// from that cell (fixedFluxExtrapolatedPressure), gives the face the gradient of an empty cell
+// (eps^2 smaller), and the first cell row, where the bed sits, lost about half of its Gauss
+// pressure gradient: its particles got 0.43-0.60 of their weight (docs/design.md#bag-filter-and-distributor).
 // rampTime T (s, optional): u0 grows linearly from 0 over T, as an operator opens the valve,
 // instead of hitting the packed bed at once (a sudden start lifts the bed as a plug).
 label distributorPatch = -1;
-vectorField distributorSuperficial;  // -u0 r/|r|: divided by the face voidage each step
+vectorField distributorSuperficial;  // u0 along the inflow: divided by the face voidage each step
 vectorField distributorCarried;      // swirl and -omega x r: the same at any voidage
 scalar distributorRamp = 0;
 if (couplingProperties.found("distributor"))
@@ -29,13 +31,17 @@ if (couplingProperties.found("distributor"))
     const scalar u0 = dist.get<scalar>("superficialVelocity");
     if (!(u0 > 0))
     {
-        FatalIOErrorInFunction(dist) << "superficialVelocity " << u0 << " must be > 0 (m/s, radially inward)"
+        FatalIOErrorInFunction(dist) << "superficialVelocity " << u0 << " must be > 0 (m/s, into the domain)"
             << exit(FatalIOError);
     }
-    vector axis(dist.get<vector>("axis"));
+    // `direction D`: a flat distributor, the gas enters along D (the FB's plate); else `axis A`:
+    // a cylindrical one, radially inward about the axis A through `origin` (the RFB's)
+    const bool flat = dist.found("direction");
+    vector axis(flat ? dist.get<vector>("direction") : dist.get<vector>("axis"));
     if (mag(axis) < SMALL)
     {
-        FatalIOErrorInFunction(dist) << "axis " << axis << " has zero length" << exit(FatalIOError);
+        FatalIOErrorInFunction(dist) << (flat ? "direction " : "axis ") << axis << " has zero length"
+            << exit(FatalIOError);
     }
     axis /= mag(axis);
     const point axisOrigin(dist.lookupOrDefault<point>("origin", Zero));
@@ -63,7 +69,7 @@ if (couplingProperties.found("distributor"))
     {
         vector r(Cf[facei] - axisOrigin);
         r -= axis*(axis & r);
-        distributorSuperficial[facei] = -u0*r/mag(r);
+        distributorSuperficial[facei] = flat ? u0*axis : -u0*r/mag(r);
         vector carried(Zero);
         if (swirl == "vessel") carried += (vesselOmega ^ r);
         distributorCarried[facei] = carried - (omega.value() ^ r);  // frame velocity (omega 0: lab)
@@ -75,7 +81,9 @@ if (couplingProperties.found("distributor"))
         FatalIOErrorInFunction(dist) << "rampTime must be >= 0" << exit(FatalIOError);
     }
     const word voidageType(voidage.boundaryField()[patchi].type());
-    Info<< "cfdDemFoam: distributor " << patchName << ": u0 = " << u0 << " m/s inward, swirl " << swirl
+    Info<< "cfdDemFoam: distributor " << patchName << ": u0 = " << u0 << " m/s ";
+    if (flat) Info<< "along " << axis; else Info<< "radially inward";
+    Info<< ", swirl " << swirl
         << (rotating ? ", seen from the rotating frame" : "")
         << ", ramped over " << distributorRamp << " s, face voidage " << voidageType << endl;
 }

@@ -36,7 +36,7 @@ def main():
              "--frame", a.frame, "--run-dir", dem], os.path.join(work, "log.dem"))
         cfd = os.path.join(work, "cfd")
         out = run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--restart", os.path.join(dem, "bed_spunup.restart"),
-                   "--end", str(a.end), "--np", str(a.np), "--frame", a.frame, "--run-dir", cfd], os.path.join(work, "log.cfd"))
+                   "--end", str(a.end), "--np", str(a.np), "--frame", a.frame, "--umf", "annulus", "--run-dir", cfd], os.path.join(work, "log.cfd"))
         log = open(os.path.join(cfd, "log.cfdDemFoam"), errors="replace").read()
         progress = [l for l in log.splitlines() if l.startswith("progress:")]
         if not progress:
@@ -54,7 +54,7 @@ def main():
             if float(line.split("exchange imbalance ")[1].split()[0]) > 1e-12:
                 failures.append("exchange imbalance above 1e-12")
         dumpDir = os.path.join(cfd, "VTK-particles")
-        dumps = [f for f in os.listdir(dumpDir) if f.endswith(".txt")]
+        dumps = [f for f in os.listdir(dumpDir) if f.startswith("particles_") and f.endswith(".txt")]
         radii = []
         screen = open(os.path.join(cfd, "screen.liggghts"), errors="replace").read()
         if "Lost atoms" in screen or "ERROR" in screen:

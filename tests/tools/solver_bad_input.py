@@ -23,6 +23,8 @@ CASES = {
                             "superficialVelocity -1 must be > 0"),
     "distributorAxis": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 0); }",
                         "has zero length"),
+    "distributorDirection": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; direction (0 0 0); }",
+                             "direction (0 0 0) has zero length"),
     "vesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl vessel; }",
                     "swirl vessel needs the vessel's rate"),
     # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound

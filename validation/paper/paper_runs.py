@@ -25,6 +25,8 @@ from postprocess import read_dump  # noqa: E402
 
 # Nakamura, Iwasaki & Watano (2006): mean circulation times of the text and Fig. 11/13
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
+# bumped when the cases change what a run computes: older complete runs are then made again
+RUN_VERSION = "issue7-2"
 QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
 
 
@@ -38,7 +40,7 @@ def run_case(name, driver, options, quick):
     folder = run_folder(name, quick)
     stamp = os.path.join(folder, "paper_run_options.json")
     if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp):
-        if json.load(open(stamp)) == options:
+        if json.load(open(stamp)) == options + [RUN_VERSION]:
             print(f"paper: {name}: complete, reused ({folder})", flush=True)
             return folder
     command = [os.path.join(ROOT, "cases", driver)] + options + ["--run-dir", folder]
@@ -47,7 +49,7 @@ def run_case(name, driver, options, quick):
     if subprocess.run(command).returncode != 0:
         sys.exit(f"paper: the run {name} failed: see {folder}")
     with open(stamp + ".tmp", "w") as f:
-        json.dump(options, f)
+        json.dump(options + [RUN_VERSION], f)
     os.replace(stamp + ".tmp", stamp)
     print(f"paper: {name} took {(datetime.datetime.now() - started).total_seconds():.0f} s", flush=True)
     return folder
@@ -65,10 +67,10 @@ def coating(folder):
         path = os.path.join(folder, "coating.csv")
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    start = case_value(folder, "coatStart", 0.0)
+    spray_on = case_value(folder, "sprayOn", 0.0)  # on the DEM clock (the fix's time column)
     data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-    keep = data["time"] > start + 1e-9
-    return {k: v[keep] for k, v in data.items()}, start
+    keep = data["time"] > spray_on + 1e-9
+    return {k: v[keep] for k, v in data.items()}, spray_on
 
 
 def case_value(folder, key, default=None):
@@ -96,7 +98,7 @@ def circulation_times(folder):
 def coating_snapshots(folder):
     """(time since the spray start, C_m per particle) of every text dump of the run."""
     dt = case_value(folder, "demTimeStep")
-    start = case_value(folder, "coatStart", 0.0)
+    start = case_value(folder, "coatStart", 0.0)  # the first dump is the coupled run's start
     dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
                    if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
     out = []

@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""Coupled RFB in the lab frame against the rotating frame, as statistics (reduced slice, 10 G,
+1.8 u_mf, the default operating point; docs/design.md#frames).
+
+A bed is chaotic: two runs that differ in the last bit differ in detail, so the two frames are
+compared as statistics, against the spread of the same statistics between two rotating-frame
+runs whose spun-up beds differ only by the random seed of their initial velocities
+(cases/rfb-dem/Allrun --seed). Compared, over the coupled time [--from, --end]:
+  1. bed pressure drop, time mean;
+  2. inner bed radius, time mean of the 10th percentile of the particle radii (text dumps);
+  3. Cv(t) of the coating mass: RMS of the relative difference over the common coating times;
+  4. mean circulation time at the end, by the exact per-step statistic and by the paper's
+     estimator (100 tracked particles, cases/common/circulation.py).
+A statistic passes when |lab - rotating| <= --factor x |seed 2 - rotating| (default 3): the
+frames agree within the scatter that a different bed of the same statistics shows. Writes
+validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... with --quick).
+Exit 0: all pass; 1: one fails; 2: a run failed.
+
+  validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--quick]"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper"))
+import paper_runs as pr  # noqa: E402
+import circulation  # noqa: E402  (cases/common, put on the path by paper_runs)
+from postprocess import read_dump  # noqa: E402
+
+
+def seed_bed(quick):
+    """A rotating-frame bed spun up from initial velocities of another seed (made when missing)."""
+    folder = os.path.join(pr.ROOT, "cases", "rfb-dem", "run", "reduced-rotating-seed2" + ("-quick" if quick else ""))
+    if not os.path.exists(os.path.join(folder, "bed_spunup.restart")):
+        command = [os.path.join(pr.ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--seed", "2",
+                   "--spinup", "0.5" if quick else "2.0", "--run-dir", folder]
+        print("coupled_frame_equivalence: " + " ".join(command), flush=True)
+        if pr.subprocess.run(command).returncode != 0:
+            sys.exit(2)
+    return os.path.join(folder, "bed_spunup.restart")
+
+
+def statistics(folder, t_from, t_end):
+    """The compared statistics of one run, over coupled times [t_from, t_end]."""
+    rows = [l.split() for l in open(os.path.join(folder, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
+    t = np.array([float(r[0]) for r in rows]); dp = np.array([float(r[1]) for r in rows])
+    window = (t >= t_from) & (t <= t_end)
+    dt = pr.case_value(folder, "demTimeStep")
+    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
+                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+    inner = []
+    for step, name in dumps:
+        time = (step - dumps[0][0]) * dt
+        if t_from <= time <= t_end:
+            d = read_dump(os.path.join(folder, "VTK-particles", name))
+            inner.append(np.percentile(np.hypot(d["x"], d["z"]), 10))
+    data, spray_on = pr.coating(folder)
+    origin = pr.case_value(folder, "clockOrigin", 0.0)
+    keep = data["time"] - origin <= t_end + 1e-9
+    coating_time = data["time"][keep] - spray_on
+    times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"), dt)
+    cut = times <= t_end + 1e-9
+    paper = circulation.summary(times[cut], cms[cut], circulation.DEFAULT_GAP, pr.period(folder))
+    return {"drop_pa": float(dp[window].mean()), "inner_radius_m": float(np.mean(inner)),
+            "circulation_exact_s": float(data["meanCirculationTime"][keep][-1]),
+            "circulation_paper_s": paper["mean_s"], "cv_end": float(data["Cv"][keep][-1]),
+            "_cv": (coating_time, data["Cv"][keep])}
+
+
+def cv_rms(a, b):
+    """RMS relative difference of two Cv(t) series on the common coating times (b interpolated)."""
+    ta, ca = a
+    tb, cb = b
+    common = (ta >= max(ta[0], tb[0])) & (ta <= min(ta[-1], tb[-1]))
+    return float(np.sqrt(np.mean(((np.interp(ta[common], tb, cb) - ca[common]) / ca[common]) ** 2)))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
+    p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
+    p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
+    pr.quick_argument(p)
+    a = p.parse_args()
+    end = pr.QUICK_END if a.quick else a.end
+    t_from = 0.3 if a.quick else a.t_from
+    options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end)]
+    # the rotating run is the 10 G run of validation/paper/fig10_cv_G.py (longer: cut to the window)
+    runs = {"rotating": pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick),
+            "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick),
+            "rotating-seed2": pr.run_case("frames-rotating-seed2", "rfb-reduced/Allrun",
+                                          options + ["--restart", seed_bed(a.quick)], a.quick)}
+    s = {k: statistics(v, t_from, end) for k, v in runs.items()}
+    items, rows = [], []
+    for key, label in (("drop_pa", "bed pressure drop, time mean (Pa)"),
+                       ("inner_radius_m", "inner bed radius, 10th percentile, time mean (m)"),
+                       ("circulation_exact_s", "mean circulation time, exact per-step statistic (s)"),
+                       ("circulation_paper_s", "mean circulation time, paper's estimator (s)")):
+        rot, lab, seed = s["rotating"][key], s["lab"][key], s["rotating-seed2"][key]
+        frames, spread = abs(lab - rot), abs(seed - rot)
+        rows.append([key, rot, lab, seed, frames, spread])
+        items.append(pr.item(label, f"rotating {rot:.5g}, lab {lab:.5g} (|diff| {frames:.3g}); seed 2 {seed:.5g} "
+                             f"(|diff| {spread:.3g})", frames <= a.factor * spread))
+    frames_cv = cv_rms(s["rotating"]["_cv"], s["lab"]["_cv"])
+    spread_cv = cv_rms(s["rotating"]["_cv"], s["rotating-seed2"]["_cv"])
+    rows.append(["cv_rms_relative", 0, frames_cv, spread_cv, frames_cv, spread_cv])
+    items.append(pr.item("Cv(t): RMS relative difference over the common coating times",
+                         f"lab {frames_cv:.3f}; seed 2 {spread_cv:.3f}", frames_cv <= a.factor * spread_cv))
+    d = os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick else os.path.join(pr.ROOT, "validation", "results")
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["statistic", "rotating", "lab", "rotating_seed2", "abs_lab_minus_rotating", "abs_seed2_minus_rotating"])
+        w.writerows(rows)
+    os.replace(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), os.path.join(d, "coupled_frame_equivalence.csv"))
+    result = {"command": " ".join(["/usr/bin/python3"] + sys.argv), "commit": pr.git_commit(),
+              "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor,
+              "quick": a.quick, "items": items}
+    with open(os.path.join(d, "coupled_frame_equivalence.json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(d, "coupled_frame_equivalence.json.tmp"), os.path.join(d, "coupled_frame_equivalence.json"))
+    for it in items:
+        print(f"{'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}")
+    if a.quick:
+        print("quick mode: evaluated, not asserted")
+        return 0
+    return 0 if all(it["pass"] for it in items) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
