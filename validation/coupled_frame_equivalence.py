@@ -64,7 +64,7 @@ def statistics(folder, t_from, t_end):
     coating_time = data["time"][keep] - spray_on
     times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"), dt)
     cut = times <= t_end + 1e-9
-    paper = circulation.summary(times[cut], cms[cut], circulation.DEFAULT_GAP, pr.period(folder))
+    paper = circulation.summary(times[cut], cms[cut], period=pr.period(folder))
     return {"drop_pa": float(dp[window].mean()), "inner_radius_m": float(np.mean(inner)),
             "circulation_exact_s": float(data["meanCirculationTime"][keep][-1]),
             "circulation_paper_s": paper["mean_s"], "cv_end": float(data["Cv"][keep][-1]),
@@ -88,9 +88,12 @@ def main():
     a = p.parse_args()
     end = pr.QUICK_END if a.quick else a.end
     t_from = 0.3 if a.quick else a.t_from
-    options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end)]
-    # the rotating run is the 10 G run of validation/paper/fig10_cv_G.py (longer: cut to the window)
-    runs = {"rotating": pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick),
+    # the rotating run is the 10 G run of validation/paper/fig10_cv_G.py (longer: cut to the window);
+    # the others take its spray cone, so that only the frame or the bed differs
+    rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick)
+    options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
+               "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")]
+    runs = {"rotating": rotating,
             "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick),
             "rotating-seed2": pr.run_case("frames-rotating-seed2", "rfb-reduced/Allrun",
                                           options + ["--restart", seed_bed(a.quick)], a.quick)}

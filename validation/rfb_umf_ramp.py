@@ -46,6 +46,10 @@ def main():
     p.add_argument("--ramp", type=float, default=1.0, help="ramp duration = simulated time, s")
     p.add_argument("--filter", type=float, default=0.02)
     p.add_argument("--voidage", choices=["centre", "divided"], default="centre", help="voidage method of the run")
+    p.add_argument("--swirl", choices=["slip", "none", "vessel"], default="slip", help="the distributor's tangential gas velocity")
+    p.add_argument("--model", choices=["A", "B"], default="A", help="gas model of the run")
+    p.add_argument("--inviscid", action="store_true", help="the paper's inviscid gas")
+    p.add_argument("--steps", type=int, default=10, help="DEM steps per CFD step")
     p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
     p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
     p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
@@ -59,9 +63,10 @@ def main():
     run = os.path.abspath(a.run_dir)
     if not a.reuse:
         # --umf wenyu: the ramp's end is scaled by Wen & Yu's u_mf (the default, ramp, is what this measures)
-        command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", repr(a.G), "--umf", "wenyu",
+        command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", "%g" % a.G, "--umf", "wenyu",
                    "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
-                   "--voidage", a.voidage, "--run-dir", run]
+                   "--voidage", a.voidage, "--swirl", a.swirl, "--model", a.model, "--steps", str(a.steps),
+                   "--run-dir", run] + (["--inviscid"] if a.inviscid else [])
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
             sys.exit("rfb_umf_ramp.py: the coupled run failed")
@@ -128,7 +133,8 @@ def analyse(run, a):
     print(text)
     open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
     # machine-readable, for the case drivers' --umf ramp (written whole, then renamed)
-    result = {"G": a.G, "voidage_method": a.voidage, "filter": r_f, "umf_ramp": reached, "umf_wenyu": umf_wy,
+    result = {"G": a.G, "voidage_method": a.voidage, "swirl": a.swirl, "model": a.model,
+              "viscous": not a.inviscid, "steps": a.steps, "filter": r_f, "umf_ramp": reached, "umf_wenyu": umf_wy,
               "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
               "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,
               "bed_inner_radius": r_i, "bed_voidage": eps, "ramp_s": a.ramp, "ramp_end_u0": u_end}

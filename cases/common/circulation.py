@@ -7,10 +7,11 @@ grew) to the next increase of C_m (docs/design.md#circulation-time).
 
 Re-entries within `gap` seconds are merged into one pass: a particle that skims the edge of the
 cone leaves and re-enters it within a few samples, which is one pass of the spray for the
-coating, not a circulation through the bed. The default gap is 0.01 s: the shortest
-circulation the bed can make is a trip away from the cone and back, several times the 1.5 ms
-sampling interval; `sensitivity` reports the mean for other gaps so that the choice can be
-judged on each run.
+coating, not a circulation through the bed. The default gap is a tenth of the vessel period
+(16 ms at 10 G, 7.8 ms at 40 G; 10 ms for a bed that does not turn): in the frame the cone sweeps
+the bed once per period, so a genuine circulation away from the zone and back takes a sizeable
+part of one, while a skim lasts a few 1.5 ms samples; `sensitivity` reports the mean for other
+gaps so that the choice can be judged on each run.
 
 The samples come from the coupled cases' dump `tracked.txt` (LIGGGHTS `dump custom` of the
 group `tracked`: id and f_spray[1] = C_m, every `trackEvery` DEM steps; see
@@ -25,7 +26,12 @@ import sys
 
 import numpy as np
 
-DEFAULT_GAP = 0.01  # s
+DEFAULT_GAP = 0.01  # s, for a bed that does not turn
+GAP_PER_PERIOD = 0.1  # of the vessel period, for a rotating bed
+
+
+def default_gap(period):
+    return GAP_PER_PERIOD * period if period else DEFAULT_GAP
 
 
 def read_tracked(path, dt):
@@ -37,13 +43,21 @@ def read_tracked(path, dt):
     k = 0
     while k < len(lines):
         if lines[k].startswith("ITEM: TIMESTEP"):
+            if k + 9 > len(lines):
+                break  # a header cut by a run that stopped: keep the complete snapshots
             step = int(lines[k + 1])
             count = int(lines[k + 3])
             header = lines[k + 8].split()[2:]
             block = lines[k + 9:k + 9 + count]
-            if len(block) < count or (block and not block[-1].strip()):
-                break  # a snapshot cut by a run that stopped: keep the complete ones
-            data = np.array([[float(x) for x in line.split()] for line in block])
+            try:
+                data = np.array([[float(x) for x in line.split()] for line in block], ndmin=2)
+                complete = len(block) == count and data.shape[1] == len(header)
+            except ValueError:
+                complete = False
+            if not complete:  # cut by a run that stopped: keep the complete snapshots before it
+                print(f"circulation: {path}: snapshot at step {step} is incomplete; {len(steps)} complete "
+                      "snapshots kept", file=sys.stderr)
+                break
             order = np.argsort(data[:, header.index("id")])
             these = data[order, header.index("id")].astype(int)
             if ids is None:
@@ -86,8 +100,10 @@ def circulation_intervals(times, cms, gap=DEFAULT_GAP):
     return np.array(intervals)
 
 
-def summary(times, cms, gap=DEFAULT_GAP, period=None):
-    """Mean and median circulation time, their count, and per vessel period when given."""
+def summary(times, cms, gap=None, period=None):
+    """Mean and median circulation time, their count, and per vessel period when given; the gap
+    defaults to default_gap(period)."""
+    gap = default_gap(period) if gap is None else gap
     iv = circulation_intervals(times, cms, gap)
     out = {"gap_s": gap, "particles": int(cms.shape[1]), "intervals": int(len(iv)),
            "sampling_s": float(np.median(np.diff(times))),
@@ -105,17 +121,32 @@ def sensitivity(times, cms, gaps=(0.0, 0.005, 0.01, 0.02, 0.05)):
     return {g: summary(times, cms, g)["mean_s"] for g in gaps}
 
 
+def run_value(run, key):
+    """A number of a run's constant/couplingProperties (the first numeric entry of that name)."""
+    for line in open(os.path.join(run, "constant", "couplingProperties")):
+        words = line.split("//")[0].replace(";", " ").split()
+        if len(words) > 1 and words[0] == key:
+            try:
+                return float(words[1])
+            except ValueError:
+                continue
+    return None
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run", help="run folder of a coupled case (VTK-particles/tracked.txt)")
-    p.add_argument("--gap", type=float, default=DEFAULT_GAP, help="merge re-entries within this time, s")
-    p.add_argument("--dt", type=float, default=1.5e-5, help="DEM time step, s")
-    p.add_argument("--period", type=float, default=None, help="vessel period 2 pi / omega, s")
+    p.add_argument("--gap", type=float, default=None,
+                   help="merge re-entries within this time, s (default: a tenth of the vessel period)")
     a = p.parse_args()
     path = os.path.join(a.run, "VTK-particles", "tracked.txt")
     if not os.path.exists(path):
         sys.exit(f"circulation.py: {path} not found (a run of the coupled RFB/FB drivers writes it)")
-    times, cms, _ = read_tracked(path, a.dt)
+    dt, omega = run_value(a.run, "demTimeStep"), run_value(a.run, "vesselOmega")
+    if dt is None:
+        sys.exit(f"circulation.py: {a.run}/constant/couplingProperties: no demTimeStep")
+    times, cms, _ = read_tracked(path, dt)
+    a.period = 2 * math.pi / omega if omega else None
     s = summary(times, cms, a.gap, a.period)
     print(" ".join(f"{k} {v:.6g}" if isinstance(v, float) else f"{k} {v}" for k, v in s.items()))
     print("mean by gap: " + ", ".join(f"{g:g} s: {m:.4g} s" for g, m in sensitivity(times, cms).items()))

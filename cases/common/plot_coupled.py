@@ -30,11 +30,14 @@ R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius;
 def read_case(run):
     """Numbers of the run from its couplingProperties (written by the case driver)."""
     keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
-            "demTimeStep": None, "coatStart": 0.0, "trackEvery": 0.0, "sprayOn": 0.0, "clockOrigin": 0.0}
+            "demTimeStep": None, "coatStart": 0.0, "sprayOn": 0.0, "clockOrigin": 0.0}
     for line in open(os.path.join(run, "constant", "couplingProperties")):
         words = line.split("//")[0].replace(";", " ").split()
         if words and words[0] in keys and len(words) > 1:
-            keys[words[0]] = float(words[1])
+            try:
+                keys[words[0]] = float(words[1])
+            except ValueError:  # a vector entry of the same name (distributor/vesselOmega)
+                continue
     missing = [k for k, value in keys.items() if value is None]
     if missing:
         sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
@@ -121,9 +124,9 @@ def paper_circulation(run, period):
     if not os.path.exists(path):
         return ["paper's circulation estimator: no VTK-particles/tracked.txt, skipped"]
     times, cms, _ = circulation.read_tracked(path, case["demTimeStep"])
-    s = circulation.summary(times, cms, circulation.DEFAULT_GAP, period)
+    s = circulation.summary(times, cms, period=period)
     return [f"mean circulation time (paper's estimator: {s['particles']} particles sampled every "
-            f"{1e3 * s['sampling_s']:.2g} ms, re-entries within {1e3 * s['gap_s']:g} ms merged) {s['mean_s']:.4g} s = "
+            f"{1e3 * s['sampling_s']:.2g} ms, re-entries within {1e3 * s['gap_s']:.3g} ms merged) {s['mean_s']:.4g} s = "
             f"{s['mean_over_period']:.3f} vessel periods; median {s['median_s']:.4g} s; {s['intervals']} intervals; "
             f"{s['never_in_zone']} of the tracked particles never in the zone"]
 
@@ -158,6 +161,9 @@ def main():
             data = list(csv.DictReader(f))
         spray_on = read_case(a.run)["sprayOn"]
         data = [r for r in data if float(r["time"]) >= spray_on - 1e-9]  # before it nothing is coated
+        if not data:
+            lines.append(f"coating: the spray opens at t = {read_case(a.run)['coatStart']:g} s of the coupled run, "
+                         "after this run's end")
         if data:
             fig, ax = plt.subplots(figsize=(7, 4))
             ax.plot([float(r["time"]) - spray_on for r in data], [float(r["Cv"]) for r in data])

@@ -13,28 +13,47 @@ usage() {
 Usage: Allrun [options]
   --G G              centrifugal acceleration at the wall in g (default 10; paper: 10 20 40)
   --umf-multiple M   superficial gas velocity u0 = M u_mf(G) (default 1.8; paper: 1.8 2.1)
-  --umf wenyu|annulus  which u_mf: Wen & Yu at omega^2 R (default, docs/design.md#u_mf) or the packed
-                     annulus' (Ergun with U = u0 R / r; 0.81 of Wen & Yu's at 10 G, what a simulated
-                     pressure ramp measures: validation/rfb_umf_ramp.py); build/bin/rfb-umf prints both
+  --umf ramp|annulus|wenyu  which u_mf (docs/design.md#u_mf):
+                     ramp (default): the model's own, measured as an experimenter does from a
+                       simulated pressure ramp on the reduced slice (validation/rfb_umf_ramp.py:
+                       packed-bed line meeting the plateau), per G, voidage method, filter, swirl,
+                       gas model and coupling interval; cached in cases/rfb-reduced/run/umf-ramp/
+                       and made when missing (about 2 min, plus the spin-up of a bed at that G);
+                     annulus: the fast estimate, Ergun over the packed annulus with U = u0 R / r;
+                     wenyu: Wen & Yu at omega^2 R (blows the paper's bed onto the filter at 1.8 of it);
+                     build/bin/rfb-umf prints the formula values
   --end T            simulated time in s (default: reduced 1.0, full 0.5)
+  --coat-start T     the spray opens T s into the run, once the bed is fluidized (default: the
+                     ramp + 0.2 s, docs/design.md#spray-start)
+  --cone-height H    spray cone height in m (default: the packed inner bed radius, measured on the
+                     spun-up bed the run starts from)
+  --half-angle DEG   spray cone half-angle in degrees (default 30)
   --np N             MPI ranks (default 1)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
   --steps N          DEM steps per CFD step (default 10)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1; 0: at once)
+  --swirl slip|none|vessel  tangential gas velocity at the distributor: slip (default): that of the
+                     cell next to it, the paper's "slip wall" (docs/design.md#gas-path); none: at rest
+                     in the lab; vessel: co-rotating with the distributor
   --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
+  --filter-wall lab|frame  the bag filter's wall for the particles: at rest in the lab (default, the
+                     paper's stationary filter) or turning with the vessel (the earlier model)
   --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
                      gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
                      the bed spun up at this G (no suffix at 10 G),
-                     made by cases/rfb-dem/Allrun when missing)
-  --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf[-annulus]-<frame> inside the case)
+                     made by cases/rfb-dem/Allrun when missing); bed_spunup.dump and run_info.txt
+                     must lie next to it
+  --track-seed N     seed of the choice of the 100 particles whose C_m(t) the paper's circulation
+                     estimator samples every 1.5 ms (VTK-particles/tracked.txt; default 1)
+  --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf[-annulus|-wenyu]-<frame> inside the case)
   -h, --help         this text
 USAGE
 }
 
-trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -46,6 +65,8 @@ while [[ $# -gt 0 ]]; do
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
         --track-seed) need "$@"; trackSeed="$2"; shift 2 ;;
+        --swirl) need "$@"; swirl="$2"; shift 2 ;;
+        --filter-wall) need "$@"; filterWall="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
         --np) need "$@"; np="$2"; shift 2 ;;
         --model) need "$@"; model="$2"; shift 2 ;;
@@ -64,18 +85,23 @@ done
 [[ "$variant" == reduced || "$variant" == full ]] || die "--variant must be reduced or full"
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
+G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
 integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$umf" == ramp || "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be ramp, annulus or wenyu, got '$umf'"
 positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
 [[ -n "$coneHeight" ]] && positive --cone-height "$coneHeight"
-[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
-number --coat-start "$coatStart"
-awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
+[[ "$swirl" == none || "$swirl" == vessel || "$swirl" == slip ]] || die "--swirl must be none, vessel or slip, got '$swirl'"
+[[ "$filterWall" == lab || "$filterWall" == frame ]] || die "--filter-wall must be lab or frame, got '$filterWall'"
+[[ "$filterWall" == frame && "$frame" == lab ]] && die "--filter-wall frame (turning with the vessel) needs --frame rotating"
+filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
 positive --end "$end"
+[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
+number --coat-start "$coatStart"
+awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last time is written
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
 
@@ -117,11 +143,12 @@ umfArgs=(--umf annulus)
 case "$umf" in
     wenyu) umfArgs=(--umf wenyu) ;;
     ramp)
-        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter"
+        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
         if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
             mkdir -p "$(dirname "$umfCache")"
             echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
-            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --filter "$filter" \
+            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --filter "$filter" --swirl "$swirl" \
+                --model "$model" --steps "$steps" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
         fi
         umfValue=$("$PYTHON" -c "import json, math, sys; v = json.load(open(sys.argv[1]))['umf_ramp']; sys.exit(1) if not math.isfinite(v) else print(repr(v))" "$umfCache/umf_ramp.json") ||
@@ -146,7 +173,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
 fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
 fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"

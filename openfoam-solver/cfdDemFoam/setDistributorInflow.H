@@ -17,6 +17,7 @@
 label distributorPatch = -1;
 vectorField distributorSuperficial;  // u0 along the inflow: divided by the face voidage each step
 vectorField distributorCarried;      // swirl and -omega x r: the same at any voidage
+bool distributorSlip = false;        // swirl slip: the tangential velocity of the cell next to the face
 scalar distributorRamp = 0;
 if (couplingProperties.found("distributor"))
 {
@@ -46,11 +47,12 @@ if (couplingProperties.found("distributor"))
     axis /= mag(axis);
     const point axisOrigin(dist.lookupOrDefault<point>("origin", Zero));
     const word swirl(dist.lookupOrDefault<word>("swirl", "none"));
-    if (swirl != "none" && swirl != "vessel")
+    if (swirl != "none" && swirl != "vessel" && swirl != "slip")
     {
-        FatalIOErrorInFunction(dist) << "swirl " << swirl << " is unknown; valid: none vessel"
+        FatalIOErrorInFunction(dist) << "swirl " << swirl << " is unknown; valid: none vessel slip"
             << exit(FatalIOError);
     }
+    distributorSlip = swirl == "slip";
     const vector vesselOmega(dist.lookupOrDefault<vector>("vesselOmega", omega.value()));
     if (swirl == "vessel" && mag(vesselOmega) == 0)
     {
@@ -99,6 +101,14 @@ auto setDistributorInflow = [&]()
         FatalErrorInFunction
             << "voidage <= 0 on the distributor patch " << mesh.boundary()[distributorPatch].name()
             << " at time " << runTime.timeName() << ": the inflow u0/eps is undefined" << exit(FatalError);
+    }
+    if (distributorSlip)
+    {
+        const vectorField nextToFace(U.boundaryField()[distributorPatch].patchInternalField());
+        const vectorField n(mesh.boundary()[distributorPatch].nf());
+        U.boundaryFieldRef()[distributorPatch] ==
+            share*distributorSuperficial/faceVoidage + (nextToFace - n*(n & nextToFace));
+        return;
     }
     U.boundaryFieldRef()[distributorPatch] ==
         share*(distributorSuperficial/faceVoidage + distributorCarried);

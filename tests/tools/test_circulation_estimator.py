@@ -46,6 +46,7 @@ def main():
     # population summary: two particles, one never in the zone
     both = np.stack([one, np.zeros(1000)], axis=1)
     s = circulation.summary(times, both, period=0.15)
+    check(abs(s["gap_s"] - 0.015) < 1e-15, f"default gap a tenth of the period: {s['gap_s']}")
     check(s["intervals"] == 1 and s["never_in_zone"] == 1 and abs(s["mean_over_period"] - 90 * DT / 0.15) < 1e-12,
           f"summary: {s}")
     # the dump reader: sorted by id, times from the step, a cut last snapshot dropped
@@ -61,7 +62,9 @@ def main():
         check(list(ids) == [3, 7] and np.allclose(t, [0, 1.5e-3, 3e-3]) and cms[2].tolist() == [4, 9],
               f"reader: ids {ids}, times {t}, last {cms[-1]}")
         with open(path, "a") as f:
-            f.write("\nITEM: TIMESTEP\n500\n")
+            f.write("\nITEM: TIMESTEP\n500\n")  # a run stopped while writing a header
+        t, cms, ids = circulation.read_tracked(path, 1.5e-5)
+        check(len(t) == 3, f"a snapshot cut in its header is dropped: {len(t)} snapshots")
         bad = os.path.join(work, "other.txt")
         with open(bad, "w") as f:
             for step, pid in ((100, 3), (200, 4)):

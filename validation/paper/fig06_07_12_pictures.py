@@ -37,6 +37,8 @@ def snapshots(folder, count=4):
     dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
                    if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
     coated = [(s, f) for s, f in dumps if (s - dumps[0][0]) * dt > start]
+    if len(coated) < count:
+        sys.exit(f"fig06_07_12: {folder}: {len(coated)} particle dumps after the spray start, {count} needed")
     picks = [coated[int(k * (len(coated) - 1) / (count - 1))] for k in range(count)]
     out = []
     for step, name in picks:

@@ -26,8 +26,8 @@ def main():
     rows, items, final = [], [], {}
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for m, folder in runs.items():
-        data, _ = pr.coating(folder)
-        t = data["time"] - data["time"][0]
+        data, spray_on = pr.coating(folder)
+        t = data["time"] - spray_on  # coating time
         cv = data["Cv"]
         for ti, ci, ui in zip(t, cv, data["uncoatedFraction"]):
             rows.append([m, f"{ti:.5g}", f"{ci:.6g}", f"{ui:.6g}"])

@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""Paper Fig. 10: Cv(t) at 1.8 u_mf for 10, 20 and 40 G. Asserted: Cv at the end falls with G.
+"""Paper Fig. 10: Cv(t) at 1.8 u_mf for 10, 20 and 40 G. Asserted: Cv at the end falls with G,
+and at each G the operating point is a bubbling annular bed (drop 0.9-1.3x the weight, under 1 %
+of the particles within 5 mm of the filter, bubble cells in the bed region).
 Also fig11 (mean circulation time against G) reads these runs.
 
   validation/paper/fig10_cv_G.py [--quick] [--end 5.3]"""
@@ -28,8 +30,8 @@ def main():
     rows, final = [], {}
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     for G, folder in runs.items():
-        data, _ = pr.coating(folder)
-        t = data["time"] - data["time"][0]
+        data, spray_on = pr.coating(folder)
+        t = data["time"] - spray_on  # coating time
         for ti, ci, ui in zip(t, data["Cv"], data["uncoatedFraction"]):
             rows.append([G, f"{ti:.5g}", f"{ci:.6g}", f"{ui:.6g}"])
         ax.plot(t, data["Cv"], label=f"{G} G")
@@ -41,6 +43,13 @@ def main():
     for G in GS:
         items.append(pr.item(f"never coated at the end, {G} G", f"{final[G][1]:.4f}", final[G][1] < 0.01,
                              note="below 1 %: the whole bed reaches the zone"))
+        op = pr.operating_point(runs[G])
+        items.append(pr.item(f"operating point {G} G, 1.8 u_mf: bed drop / weight (t >= 0.5 s) in 0.9-1.3",
+                             f"{op['drop_over_weight']:.3f}", 0.9 <= op["drop_over_weight"] <= 1.3))
+        items.append(pr.item(f"operating point {G} G: particles within 5 mm of the filter below 1 % at every dump",
+                             f"at most {100 * op['near_filter_max']:.2f} %", op["near_filter_max"] < 0.01))
+        items.append(pr.item(f"operating point {G} G: bubble cells (eps > 0.8) in the bed region r > 48 mm",
+                             f"{100 * op['bubble_share']:.1f} % (mean, t >= 0.5 s)", op["bubble_share"] > 0))
     ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)"); ax.set_yscale("log")
     ax.set_title("Fig. 10: RFB 1.8 u_mf, reduced slice"); ax.legend()
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv^2 t (s)"); ax2.set_title("renewal check")

@@ -38,6 +38,13 @@ def main():
                              slope < 0, paper="falls with G"))
         ax.plot(GS, values, "o", label=name)
         ax.plot(GS, [slope * g + intercept for g in GS], ":")
+    for G, folder in runs.items():
+        times, cms, _ = pr.circulation.read_tracked(pr.os.path.join(folder, "VTK-particles", "tracked.txt"),
+                                                    pr.case_value(folder, "demTimeStep"))
+        by_gap = pr.circulation.sensitivity(times, cms)
+        items.append(pr.item(f"paper's estimator at {G} G against the merge gap (the default is a tenth of the "
+                             f"period, {1e3 * pr.circulation.default_gap(pr.period(folder)):.1f} ms)",
+                             ", ".join(f"{1e3 * g:g} ms: {m:.3f} s" for g, m in by_gap.items()), True, note="reported"))
     items.append(pr.item("mean circulation time at 10 G, paper's estimator (s)", f"{paper[0]:.3f}", True,
                          paper=pr.PAPER_CIRCULATION["RFB 10 G"],
                          note=f"ratio ours/paper {paper[0] / pr.PAPER_CIRCULATION['RFB 10 G']:.2f}; reported, not asserted"))

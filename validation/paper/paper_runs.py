@@ -26,7 +26,7 @@ from postprocess import read_dump  # noqa: E402
 # Nakamura, Iwasaki & Watano (2006): mean circulation times of the text and Fig. 11/13
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
 # bumped when the cases change what a run computes: older complete runs are then made again
-RUN_VERSION = "issue7-2"
+RUN_VERSION = "issue7-3"
 QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
 
 
@@ -43,6 +43,8 @@ def run_case(name, driver, options, quick):
         if json.load(open(stamp)) == options + [RUN_VERSION]:
             print(f"paper: {name}: complete, reused ({folder})", flush=True)
             return folder
+    if os.path.exists(stamp):
+        os.remove(stamp)  # a rerun that stops must not pass for a run with the old options
     command = [os.path.join(ROOT, "cases", driver)] + options + ["--run-dir", folder]
     print("paper: " + " ".join(command), flush=True)
     started = datetime.datetime.now()
@@ -68,8 +70,13 @@ def coating(folder):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     spray_on = case_value(folder, "sprayOn", 0.0)  # on the DEM clock (the fix's time column)
+    if not rows:
+        sys.exit(f"paper: {path}: no rows")
     data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
     keep = data["time"] > spray_on + 1e-9
+    if not keep.any():
+        sys.exit(f"paper: {folder}: the spray never opened (sprayOn {spray_on} s on the DEM clock is after the "
+                 f"run's last row at {data['time'][-1]} s): run longer than --coat-start")
     return {k: v[keep] for k, v in data.items()}, spray_on
 
 
@@ -78,12 +85,17 @@ def case_value(folder, key, default=None):
     for line in open(path):
         words = line.split("//")[0].replace(";", " ").split()
         if len(words) > 1 and words[0] == key:
-            return float(words[1])
+            try:
+                return float(words[1])
+            except ValueError:  # a vector entry of the same name (distributor/vesselOmega)
+                continue
     return default
 
 
 def period(folder):
-    return 2 * math.pi / case_value(folder, "vesselOmega")
+    """The vessel period 2 pi / omega, s; None for a bed that does not turn (the FB)."""
+    omega = case_value(folder, "vesselOmega")
+    return 2 * math.pi / omega if omega else None
 
 
 def circulation_times(folder):
@@ -91,8 +103,7 @@ def circulation_times(folder):
     data, _ = coating(folder)
     times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"),
                                              case_value(folder, "demTimeStep"))
-    return float(data["meanCirculationTime"][-1]), circulation.summary(times, cms, circulation.DEFAULT_GAP,
-                                                                       period(folder))
+    return float(data["meanCirculationTime"][-1]), circulation.summary(times, cms, period=period(folder))
 
 
 def coating_snapshots(folder):
@@ -107,6 +118,33 @@ def coating_snapshots(folder):
         if t > 0:
             out.append((t, read_dump(os.path.join(folder, "VTK-particles", name))["f_spray[1]"]))
     return out
+
+
+def operating_point(folder, t_from=0.5):
+    """The bed at the run's operating point: drop over the fully fluidized value (the bed's weight in
+    the centrifugal field, (1 - 0.4)(rho_p - rho_f) omega^2 (R^2 - 0.048^2) / 2, as plot_coupled.py),
+    the largest share of the particles within 5 mm of the bag filter over the dumps, and the mean
+    share of bubble cells (eps > 0.8) in the settled bed region r > 0.048 m over the write times."""
+    import re
+    from foam_fields import read_field
+    omega = case_value(folder, "vesselOmega")
+    weight = 0.6 * (1373 - 1.205) * omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2
+    rows = [l.split() for l in open(os.path.join(folder, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
+    t = np.array([float(r[0]) for r in rows]); dp = np.array([float(r[1]) for r in rows])
+    near, dt = [], case_value(folder, "demTimeStep")
+    filter_radius = case_value(folder, "filterRadius")
+    for step, name in sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
+                             if f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
+        d = read_dump(os.path.join(folder, "VTK-particles", name))
+        near.append(float(np.mean(np.hypot(d["x"], d["z"]) < filter_radius + 0.005)))
+    centres = read_field(os.path.join(folder, "0", "C"))
+    bed = [k for k, c in enumerate(centres) if math.hypot(c[0], c[2]) > 0.048]
+    times = [d for d in os.listdir(folder) if re.fullmatch(r"[0-9.]+(e-?[0-9]+)?", d) and float(d) >= t_from
+             and os.path.exists(os.path.join(folder, d, "voidage"))]
+    share = [sum(1 for k in bed if e[k] > 0.8) / len(bed)
+             for e in (read_field(os.path.join(folder, d, "voidage"), len(centres)) for d in times)]
+    return {"drop_over_weight": float(dp[t >= t_from].mean() / weight), "near_filter_max": max(near),
+            "bubble_share": float(np.mean(share)) if share else math.nan}
 
 
 def git_commit():

@@ -25,8 +25,8 @@ def main():
     full = pr.rfb("rfb-full-G10-1.8umf", 10, 1.8, a.full_end, a.quick, full=True, extra=["--np", str(a.np)])
     series = {}
     for name, folder in (("slice", reduced), ("full", full)):
-        data, _ = pr.coating(folder)
-        series[name] = (data["time"] - data["time"][0], data, folder)
+        data, spray_on = pr.coating(folder)
+        series[name] = (data["time"] - spray_on, data, folder)
     t_end = min(series["slice"][0][-1], series["full"][0][-1])
     items, rows = [], []
     for name, (t, data, folder) in series.items():
@@ -38,7 +38,8 @@ def main():
         times, cms, _ = pr.circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"),
                                                     pr.case_value(folder, "demTimeStep"))
         origin_to_end = pr.case_value(folder, "coatStart", 0.0) + t_end
-        paper = pr.circulation.summary(times[times <= origin_to_end + 1e-9], cms[times <= origin_to_end + 1e-9])
+        paper = pr.circulation.summary(times[times <= origin_to_end + 1e-9], cms[times <= origin_to_end + 1e-9],
+                                       period=pr.period(folder))
         rows.append([name, particles, f"{t_end:.4g}", f"{share:.5g}", f"{cv:.5g}", f"{never:.5g}",
                      f"{exact:.5g}", f"{paper['mean_s']:.5g}"])
         items.append(pr.item(f"{name} ({particles} particles): share of the bed in the zone (mean), Cv and never "
