@@ -43,7 +43,8 @@ Usage: Allrun [options]
   --cone-height H    spray cone height in m: apex H above the settled bed surface, pointing
                      down to it (default 0.048, the RFB's cone)
   --half-angle DEG   spray cone half-angle (default 30)
-  --coat-start T     the spray opens at T s, once the bed is fluidized (default: ramp + 0.2 s)
+  --coat-start T     the spray opens T s into the coupled run, once the bed bubbles (default: the
+                     ramp + 0.7 s; the bed first rises as a plug and falls back, docs/design.md#spray-start)
   --track-seed N     seed of the choice of the 100 particles whose C_m(t) the paper's circulation
                      estimator samples every 1.5 ms (VTK-particles/tracked.txt; default 1)
   --write T          field write interval in s (default: reduced 0.02, full 0.05)
@@ -100,7 +101,7 @@ awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle m
 [[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=2.0 || end=5.0; }
 positive --end "$end"; integer --track-seed "$trackSeed"
-[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
+[[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.7))")
 number --coat-start "$coatStart"
 awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 [[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }

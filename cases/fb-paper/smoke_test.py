@@ -58,8 +58,12 @@ def main():
             err = line.split("solid volume error ")[1].split(",")[0]
             if not err.startswith("n/a") and float(err) > 1e-12:
                 failures.append("solid volume error " + err)
-            if float(line.split("exchange imbalance ")[1].split()[0]) > 1e-12:
+            if float(line.split("exchange imbalance ")[1].split()[0].rstrip(",")) > 1e-12:
                 failures.append("exchange imbalance above 1e-12")
+            # the inflow is u0/eps on the plate: the gas volume entering is u0 A whatever the voidage
+            inflow = re.search(r"distributor inflow / \(u0 A\) (\S+)", line)
+            if not inflow or abs(float(inflow.group(1)) - 1) > 1e-9:
+                failures.append(f"distributor inflow / (u0 A) not 1: {inflow.group(1) if inflow else 'missing'}")
         screen = open(os.path.join(run, "screen.liggghts"), errors="replace").read()
         if "Lost atoms" in screen or "ERROR" in screen:
             failures.append("LIGGGHTS lost atoms or stopped")

@@ -130,6 +130,15 @@ int main(int argc, char *argv[])
                 << 100*dem/max(wall, SMALL) << " %, CFD " << 100*cfd/max(wall, SMALL) << " %, coupling "
                 << 100*coupling/max(wall, SMALL) << " %; ";
             particles.report(Info, voidage);
+            if (distributorPatch >= 0)
+            {
+                // the gas volume that entered this step against the distributor's u0 A: 1 whatever
+                // the face voidage (the inflow is u0/eps_face), a check on the inlet condition
+                const scalar target = -gSum(distributorSuperficial & mesh.Sf().boundaryField()[distributorPatch]);
+                const scalar share = distributorRamp > 0 ? min(runTime.value()/distributorRamp, 1.0) : 1.0;
+                Info<< ", distributor inflow / (u0 A) "
+                    << -gSum(phiEps.boundaryField()[distributorPatch])/max(share*target, VSMALL);
+            }
             Info<< endl;
         }
     }

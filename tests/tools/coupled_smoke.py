@@ -2,7 +2,8 @@
 """The reduced coupled RFB case, short: a 0.1 s DEM spin-up (cases/rfb-dem), then cfdDemFoam
 for --end seconds on --np ranks. It must finish and stay bounded: no NaN anywhere in the log,
 voidage in (0, 1], no particle lost by LIGGGHTS, every particle inside the vessel
-(filter radius - d/2 <= r <= R + d/2), solid volume and drag exchange conserved to round-off."""
+(filter radius - d/2 <= r <= R + d/2), solid volume and drag exchange conserved to round-off,
+the gas entering through the distributor equal to u0 A (the bed lies on it: face voidage < 1)."""
 import argparse
 import math
 import os
@@ -51,8 +52,12 @@ def main():
             err = line.split("solid volume error ")[1].split(",")[0]
             if not err.startswith("n/a") and float(err) > 1e-12:
                 failures.append(f"solid volume error {err}")
-            if float(line.split("exchange imbalance ")[1].split()[0]) > 1e-12:
+            if float(line.split("exchange imbalance ")[1].split()[0].rstrip(",")) > 1e-12:
                 failures.append("exchange imbalance above 1e-12")
+            # the inflow is u0/eps on the face: the gas volume entering is u0 A whatever the voidage
+            inflow = re.search(r"distributor inflow / \(u0 A\) (\S+)", line)
+            if not inflow or abs(float(inflow.group(1)) - 1) > 1e-9:
+                failures.append(f"distributor inflow / (u0 A) not 1: {inflow.group(1) if inflow else 'missing'}")
         dumpDir = os.path.join(cfd, "VTK-particles")
         dumps = [f for f in os.listdir(dumpDir) if f.startswith("particles_") and f.endswith(".txt")]
         radii = []

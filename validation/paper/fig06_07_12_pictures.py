@@ -83,7 +83,9 @@ def draw_rfb(folder, out, quick):
         th = np.linspace(0, 2 * math.pi, 200)
         ax2.plot(60 * np.cos(th), 60 * np.sin(th), "k-", lw=0.6)
         ax2.plot(20 * np.cos(th), 20 * np.sin(th), "k:", lw=0.6)
-        ax2.set_aspect("equal"); ax2.set_xlabel("x (mm)"); ax2.set_ylabel("z (mm), up")
+        ax2.set_aspect("equal"); ax2.set_xlabel("x (mm)")
+        if k == 0:
+            ax2.set_ylabel("z (mm), up")
         ax2.set_title(f"Fig. 7: cross-section, t = {t:.2f} s", fontsize=9)
     fig.colorbar(sc, ax=fig.axes, shrink=0.6, label="C_m (DEM steps in the zone)")
     fig.suptitle("RFB 10 G, 1.8 u_mf, reduced slice: particles coloured by C_m; spray cone in red" +
@@ -113,7 +115,7 @@ def main():
     a = p.parse_args()
     rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick)
     fb = pr.run_case("fb-reduced-1.8umf", "fb-paper/Allrun",
-                     ["--reduced", "--umf-multiple", "1.8", "--end", repr(pr.QUICK_END if a.quick else 10.3)], a.quick)
+                     ["--reduced", "--umf-multiple", "1.8", "--end", repr(pr.QUICK_END if a.quick else pr.FB_END)], a.quick)
     out = pr.out_dir(a.quick)
     draw_rfb(rfb, out, a.quick)
     draw_fb(fb, out, a.quick)

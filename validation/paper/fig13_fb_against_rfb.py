@@ -6,7 +6,7 @@ paper's estimator) within a factor 1.5 of the paper's 2.43/0.68 = 3.6. Reported:
 against the paper's absolute value. Default: the reduced slices (FB 10 s, RFB 5 s of coating);
 --full: the paper's whole vessel and box (hours: cases/rfb-paper on 2 ranks, cases/fb-paper).
 
-  validation/paper/fig13_fb_against_rfb.py [--quick] [--full] [--fb-end 10.3] [--rfb-end 5.3]"""
+  validation/paper/fig13_fb_against_rfb.py [--quick] [--full] [--fb-end 10.8] [--rfb-end 5.3]"""
 import argparse
 import sys
 
@@ -24,7 +24,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     pr.quick_argument(p)
     p.add_argument("--full", action="store_true", help="the whole vessel and box instead of the slices")
-    p.add_argument("--fb-end", type=float, default=10.3)
+    p.add_argument("--fb-end", type=float, default=pr.FB_END)
     p.add_argument("--rfb-end", type=float, default=5.3)
     a = p.parse_args()
     variant = "full" if a.full else "reduced"

@@ -27,7 +27,8 @@ from postprocess import read_dump  # noqa: E402
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
 # bumped when the cases change what a run computes: older complete runs are then made again
 RUN_VERSION = "issue7-3"
-QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
+QUICK_END = 0.6
+FB_END = 10.8  # s: the FB's spray opens at 0.8 s (run_fb_coupled.sh), 10 s of coating  # s: the quick mode's coupled runs (spray on at 0.3 s)
 
 
 def run_folder(name, quick):
