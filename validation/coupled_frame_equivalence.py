@@ -120,7 +120,7 @@ def main():
         w.writerow(["statistic", "rotating", "lab", "rotating_seed2", "abs_lab_minus_rotating", "abs_seed2_minus_rotating"])
         w.writerows(rows)
     os.replace(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), os.path.join(d, "coupled_frame_equivalence.csv"))
-    result = {"command": " ".join(["/usr/bin/python3"] + sys.argv), "commit": pr.git_commit(),
+    result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
               "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor,
               "quick": a.quick, "items": items}
     with open(os.path.join(d, "coupled_frame_equivalence.json.tmp"), "w") as f:

@@ -156,6 +156,11 @@ def git_commit():
         return "unknown"
 
 
+def command_line(argv):
+    """The command that made a result, from the repository root."""
+    return " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(argv[0]), ROOT)] + argv[1:])
+
+
 def item(name, value, passed, paper=None, note=""):
     return {"item": name, "value": value, "paper": paper, "pass": bool(passed), "note": note}
 
@@ -176,7 +181,7 @@ def write_result(figure, items, rows, header, quick, argv, runs):
         w.writerow(header)
         w.writerows(rows)
     os.replace(os.path.join(d, figure + ".csv.tmp"), os.path.join(d, figure + ".csv"))
-    result = {"figure": figure, "quick": quick, "command": " ".join(["/usr/bin/python3"] + argv),
+    result = {"figure": figure, "quick": quick, "command": command_line(argv),
               "commit": git_commit(), "date": datetime.date.today().isoformat(),
               "runs": {k: os.path.relpath(v, ROOT) for k, v in runs.items()}, "items": items}
     with open(os.path.join(d, figure + ".json.tmp"), "w") as f:
