@@ -106,8 +106,8 @@ def main():
         rot, lab, seed = s["rotating"][key], s["lab"][key], s["rotating-seed2"][key]
         frames, spread = abs(lab - rot), abs(seed - rot)
         rows.append([key, rot, lab, seed, frames, spread])
-        items.append(pr.item(label, f"rotating {rot:.5g}, lab {lab:.5g} (|diff| {frames:.3g}); seed 2 {seed:.5g} "
-                             f"(|diff| {spread:.3g})", frames <= a.factor * spread))
+        items.append(pr.item(label, f"rotating {rot:.5g}, lab {lab:.5g} (difference {frames:.3g}); seed 2 {seed:.5g} "
+                             f"(difference {spread:.3g})", frames <= a.factor * spread))
     frames_cv = cv_rms(s["rotating"]["_cv"], s["lab"]["_cv"])
     spread_cv = cv_rms(s["rotating"]["_cv"], s["rotating-seed2"]["_cv"])
     rows.append(["cv_rms_relative", 0, frames_cv, spread_cv, frames_cv, spread_cv])

@@ -53,6 +53,20 @@ def main():
         lines.append("")
         held = sum(1 for it in r["items"] if it["pass"])
         summary.append((title, f"{held} of {len(r['items'])} items hold"))
+    frames = os.path.join(pr.ROOT, "validation", "results", "coupled_frame_equivalence.json")
+    lines += ["## Coupled lab frame against the rotating frame (10 G, 1.8 u_mf)", ""]
+    if os.path.exists(frames):
+        r = json.load(open(frames))
+        lines += [f"`{r['command']}` at commit {r['commit']}, {r['date']}; window {r['window_s']} s; a statistic holds "
+                  f"when the frames differ by at most {r['factor']:g}x what two rotating-frame beds of different "
+                  "seeds differ by.", "", "| statistic | values | holds |", "|---|---|---|"]
+        lines += [f"| {it['item']} | {it['value']} | {'yes' if it['pass'] else '**no**'} |" for it in r["items"]]
+        held = sum(1 for it in r["items"] if it["pass"])
+        summary.append(("Coupled lab against rotating frame", f"{held} of {len(r['items'])} items hold"))
+    else:
+        lines.append("Not run yet: `/usr/bin/python3 validation/coupled_frame_equivalence.py`.")
+        summary.append(("Coupled lab against rotating frame", "not run"))
+    lines.append("")
     lines[6:6] = ["| figure | result |", "|---|---|"] + [f"| {t} | {s} |" for t, s in summary] + [""]
     out = os.path.join(pr.ROOT, "validation", "REPORT.md")
     with open(out + ".tmp", "w") as f:
