@@ -114,8 +114,7 @@ def main():
     pr.quick_argument(p)
     a = p.parse_args()
     rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick)
-    fb = pr.run_case("fb-reduced-1.8umf", "fb-paper/Allrun",
-                     ["--reduced", "--umf-multiple", "1.8", "--end", repr(pr.QUICK_END if a.quick else pr.FB_END)], a.quick)
+    fb = pr.fb(a.quick)
     out = pr.out_dir(a.quick)
     draw_rfb(rfb, out, a.quick)
     draw_fb(fb, out, a.quick)

@@ -28,9 +28,12 @@ def main():
     p.add_argument("--rfb-end", type=float, default=5.3)
     a = p.parse_args()
     variant = "full" if a.full else "reduced"
-    fb_options = ["--full" if a.full else "--reduced", "--umf-multiple", "1.8",
-                  "--end", repr(pr.QUICK_END if a.quick else a.fb_end)]
-    fb = pr.run_case(f"fb-{variant}-1.8umf", "fb-paper/Allrun", fb_options, a.quick)
+    if a.full or a.fb_end != pr.FB_END:
+        fb_options = ["--full" if a.full else "--reduced", "--umf-multiple", "1.8",
+                      "--end", repr(pr.QUICK_END if a.quick else a.fb_end)]
+        fb = pr.run_case(f"fb-{variant}-1.8umf", "fb-paper/Allrun", fb_options, a.quick)
+    else:
+        fb = pr.fb(a.quick)  # the run Figs. 6/7/12 draw too
     if a.full:
         rfb = pr.rfb("rfb-full-G10-1.8umf", 10, 1.8, a.rfb_end, a.quick, full=True, extra=["--np", "2"])
     else:

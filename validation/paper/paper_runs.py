@@ -63,6 +63,13 @@ def rfb(name, G, multiple, end, quick, full=False, extra=()):
     return run_case(name, "rfb-paper/Allrun" if full else "rfb-reduced/Allrun", options + list(extra), quick)
 
 
+def fb(quick):
+    """The FB run of the figures: the reduced slice, 1.8 u_mf, 10 s of coating from 0.8 s; the quick
+    run opens the spray at 0.2 s so that its 0.6 s hold some coating."""
+    options = ["--reduced", "--umf-multiple", "1.8", "--end", repr(QUICK_END if quick else FB_END)]
+    return run_case("fb-reduced-1.8umf", "fb-paper/Allrun", options + (["--coat-start", "0.2"] if quick else []), quick)
+
+
 def coating(folder):
     """The coating CSV of a run as arrays, rows from the spray start on."""
     path = os.path.join(folder, "postProcessing", "coating.csv")
