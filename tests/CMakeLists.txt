@@ -12,6 +12,10 @@ gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 add_test(NAME circulation_estimator_matches_hand_built_series
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_circulation_estimator.py)
 set_tests_properties(circulation_estimator_matches_hand_built_series PROPERTIES LABELS unit)
+# the coupled drivers refuse bad option values before they run anything
+add_test(NAME case_drivers_refuse_bad_options
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/driver_bad_options.py)
+set_tests_properties(case_drivers_refuse_bad_options PROPERTIES LABELS integration)
 
 if(RFB_WITH_LIGGGHTS)
   add_subdirectory(integration)

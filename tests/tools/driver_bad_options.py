@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""The coupled case drivers (cases/rfb-reduced/Allrun, cases/fb-paper/Allrun) refuse each bad
+option value with exit status 2 and a message naming the option, before they run or write
+anything (the run folder given stays absent)."""
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+RFB = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
+FB = os.path.join(ROOT, "cases", "fb-paper", "Allrun")
+CASES = [
+    (RFB, ["--swirl", "spin"], "--swirl must be none, vessel or slip, got 'spin'"),
+    (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab or frame, got 'wall'"),
+    (RFB, ["--filter-wall", "frame", "--frame", "lab"], "--filter-wall frame (turning with the vessel) needs --frame rotating"),
+    (RFB, ["--umf", "bogus"], "--umf must be ramp, annulus or wenyu, got 'bogus'"),
+    (RFB, ["--coat-start", "-1"], "--coat-start expects a non-negative number, got '-1'"),
+    (RFB, ["--cone-height", "0"], "--cone-height must be > 0, got '0'"),
+    (RFB, ["--half-angle", "95"], "--half-angle must be in (0, 90), got '95'"),
+    (RFB, ["--track-seed", "x"], "--track-seed expects a positive integer, got 'x'"),
+    (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
+    (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
+]
+
+
+def main():
+    failures = []
+    with tempfile.TemporaryDirectory() as work:
+        for k, (driver, options, message) in enumerate(CASES):
+            run_dir = os.path.join(work, f"run{k}")
+            r = subprocess.run([driver] + options + ["--run-dir", run_dir], capture_output=True, text=True,
+                               timeout=120, stdin=subprocess.DEVNULL)
+            name = f"{os.path.basename(os.path.dirname(driver))} {' '.join(options)}"
+            if r.returncode != 2 or message not in r.stderr:
+                failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 2 and {message!r}")
+            elif os.path.exists(run_dir):
+                failures.append(f"{name}: refused, but wrote {run_dir}")
+            else:
+                print(f"ok: {name}: {message}")
+    if failures:
+        sys.exit("\n".join(failures))
+    print(f"{len(CASES)} passed, 0 failed")
+
+
+if __name__ == "__main__":
+    main()
