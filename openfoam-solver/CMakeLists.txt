@@ -87,3 +87,9 @@ foreach(variant "vessel;viscous" "none;inviscid")
             --frame rotating --swirl ${swirl} ${flags} --compare-frames)
   set_tests_properties(gas_frame_terms_match_free_vortex_swirl_${swirl}_${gas} PROPERTIES LABELS integration)
 endforeach()
+
+# The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh).
+get_property(_rfbTests DIRECTORY PROPERTY TESTS)
+foreach(_test IN LISTS _rfbTests)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin)
+endforeach()

@@ -54,3 +54,9 @@ endforeach()
 add_test(NAME coupled_lab_and_rotating_frames_agree_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
 set_tests_properties(coupled_lab_and_rotating_frames_agree_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
+
+# The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh).
+get_property(_rfbTests DIRECTORY PROPERTY TESTS)
+foreach(_test IN LISTS _rfbTests)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin)
+endforeach()

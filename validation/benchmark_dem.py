@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """DEM cost on the paper's spun-up bed (30000 particles, 10 G), measured in one run.
 
 Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s spin-up):

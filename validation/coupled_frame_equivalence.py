@@ -17,7 +17,6 @@ validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... w
 Exit 0: all pass; 1: one fails; 2: a run failed.
 
   validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--quick]"""
-import argparse
 import csv
 import json
 import math
@@ -80,17 +79,16 @@ def cv_rms(a, b):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = pr.parser(__doc__, end=False)
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
     p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
     p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
-    pr.quick_argument(p)
     a = p.parse_args()
     end = pr.QUICK_END if a.quick else a.end
     t_from = 0.3 if a.quick else a.t_from
     # the rotating run is the 10 G run of validation/paper/fig10_cv_G.py (longer: cut to the window);
     # the others take its spray cone, so that only the frame or the bed differs
-    rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick)
+    rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
     options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
                "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")]
     runs = {"rotating": rotating,

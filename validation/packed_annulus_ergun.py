@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Frozen packed annulus (a spun-up RFB bed) against Ergun integrated over the annulus.
 
 The particles of a LIGGGHTS dump of the spun-up bed (cases/rfb-dem) are frozen in the RFB

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Minimum fluidization velocity of the RFB measured from a simulated pressure-drop ramp.
 
 Runs the reduced coupled case (cases/rfb-reduced) with the distributor velocity growing

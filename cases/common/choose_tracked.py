@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Choose the particles whose C_m(t) the paper's circulation estimator samples
 (cases/common/circulation.py): 100 of the ids of a LIGGGHTS text dump (the spun-up or settled
 bed), at random with a seed, written as the LIGGGHTS command `group tracked id ...`.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Circulation time the way the paper measured it (Nakamura et al. 2006, Fig. 11 and the text
 around it): the coating mass C_m(t) of 100 randomly chosen particles, sampled at an output
 interval; a particle is in the spray zone during a sampling interval in which its C_m grew, and

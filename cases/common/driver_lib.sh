@@ -1,9 +1,9 @@
 # Shared by the case drivers (cases/common/run_rfb_coupled.sh, run_fb_coupled.sh,
 # cases/rfb-dem/Allrun); source it, do not run it. Sets ROOT (the project), BIN (its
-# executables), PYTHON (Debian's, which has numpy and matplotlib; override with PYTHON=...),
+# executables: $RFB_BIN when set, as ctest sets it to its own build's bin/, else build/bin), PYTHON (Debian's, which has numpy and matplotlib; override with PYTHON=...),
 # WM_PROJECT_DIR for Debian's OpenFOAM tools, and the option checks every driver uses.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-BIN="$ROOT/build/bin"
+BIN="${RFB_BIN:-$ROOT/build/bin}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 export WM_PROJECT_DIR=/usr/share/openfoam
 

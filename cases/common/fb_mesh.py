@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Write system/blockMeshDict for the gas domain of the conventional fluidized bed (FB): one
 hex block x in [-W/2, W/2] (W = 2 R = 0.12 m from paper_dem.in), y in [-D/2, D/2], z in
 [0, H]; the distributor (gas inlet, patch 'inlet') at z = 0, the outlet at z = H, slip side

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots of a coupled RFB run: bed pressure drop against the fully fluidized value, the
 coefficient of variation of the coating mass Cv(t) (paper eq. 19), where the particles are
 (radial percentiles over time, and how many sit on the bag filter: a bed blown onto the filter

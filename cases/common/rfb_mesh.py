@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Write system/blockMeshDict for the RFB gas domain: an annulus about the vessel axis (y)
 from the bag filter (r = --filter, the outlet) to the distributor (r = R, the inlet), as 3
 blocks of 120 degrees. Parametric in resolution; the paper's grid is 12 (graded) x 30 x 10.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A CMake-built OpenFOAM application runs against Debian's libopenfoam.
 
 Meshes the probe case with Debian's blockMesh in a temporary copy, runs ofVersionCheck on it and

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Coating totals must not depend on the number of MPI ranks.
 
 Runs a fixed-path input with np = 1 and np = 2 and compares the CSV time series of each

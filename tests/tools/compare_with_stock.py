@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """liggghts-rfb must behave exactly like /usr/bin/liggghts on a stock input (no style of ours).
 
 Runs both on the same input (serially, or with mpirun -np N) and compares their dumps byte for

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The reduced coupled RFB case, short: a 0.1 s DEM spin-up (cases/rfb-dem), then cfdDemFoam
 for --end seconds on --np ranks. It must finish and stay bounded: no NaN anywhere in the log,
 voidage in (0, 1], no particle lost by LIGGGHTS, every particle inside the vessel

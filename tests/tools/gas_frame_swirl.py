@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Gas-side frame terms of cfdDemFoam against the analytic annulus flow (no particles).
 
 Gas enters the RFB annulus at r = R radially inward at u0, with or without the vessel's swirl,

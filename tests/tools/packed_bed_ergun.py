@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Packed bed of frozen particles in a Cartesian column: cfdDemFoam's pressure drop must be
 within 2 % of Ergun's, dP/L = 150 mu U0 (1-eps)^2 / (eps^3 d^2) + 1.75 rho U0^2 (1-eps) / (eps^3 d).
 

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """One bad-input case: liggghts-rfb must stop with a non-zero exit (not a crash, not a hang)
 and an error that contains the expected text, which names the offending keyword."""
 import argparse

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """cfdDemFoam must stop with a non-zero exit and a message naming the dictionary entry for each
 bad couplingProperties value (on the packed-bed case), and with the reason when a cell is
 overfilled with particles."""

@@ -10,7 +10,6 @@ Asserted: bubbles are there (cells with eps > 0.8 in the settled bed region at t
 Uses the runs of fig10_cv_G.py (RFB 10 G) and fig13_fb_against_rfb.py (FB), made when missing.
 
   validation/paper/fig06_07_12_pictures.py [--quick]"""
-import argparse
 import math
 import os
 import re
@@ -110,10 +109,9 @@ def draw_fb(folder, out, quick):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
+    p = pr.parser(__doc__, end=False)
     a = p.parse_args()
-    rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, 5.3, a.quick)
+    rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
     fb = pr.fb(a.quick)
     out = pr.out_dir(a.quick)
     draw_rfb(rfb, out, a.quick)

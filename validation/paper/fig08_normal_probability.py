@@ -4,7 +4,6 @@ probability plot. Asserted at the end: no particle uncoated, and the probability
 (R^2 of C_m against the normal quantiles >= 0.99).
 
   validation/paper/fig08_normal_probability.py [--quick] [--end 5.3]"""
-import argparse
 import sys
 
 import matplotlib
@@ -17,9 +16,7 @@ import paper_runs as pr  # noqa: E402
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
-    p.add_argument("--end", type=float, default=5.3)
+    p = pr.parser(__doc__)
     a = p.parse_args()
     folder = pr.rfb("rfb-G40-2.1umf", 40, 2.1, a.end, a.quick)
     snaps = pr.coating_snapshots(folder)

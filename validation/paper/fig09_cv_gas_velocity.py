@@ -5,7 +5,6 @@ the end (Cv(1.5) > Cv(1.8) > Cv(2.1)). Renewal theory: Cv^2 t tends to a constan
 Reduced slice, 5 s of coating time (about 30 circulations per particle).
 
   validation/paper/fig09_cv_gas_velocity.py [--quick] [--end 5.3]"""
-import argparse
 import sys
 
 import matplotlib
@@ -18,9 +17,7 @@ MULTIPLES = (1.5, 1.8, 2.1)
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
-    p.add_argument("--end", type=float, default=5.3, help="simulated time, s (the spray opens at 0.3 s)")
+    p = pr.parser(__doc__)
     a = p.parse_args()
     runs = {m: pr.rfb(f"rfb-G10-{m}umf", 10, m, a.end, a.quick) for m in MULTIPLES}
     rows, items, final = [], [], {}

@@ -5,7 +5,6 @@ of the particles within 5 mm of the filter, bubble cells in the bed region).
 Also fig11 (mean circulation time against G) reads these runs.
 
   validation/paper/fig10_cv_G.py [--quick] [--end 5.3]"""
-import argparse
 import sys
 
 import matplotlib
@@ -22,9 +21,7 @@ def runs_for(quick, end):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
-    p.add_argument("--end", type=float, default=5.3, help="simulated time, s (the spray opens at 0.3 s)")
+    p = pr.parser(__doc__)
     a = p.parse_args()
     runs = runs_for(a.quick, a.end)
     rows, final = [], {}

@@ -6,7 +6,6 @@ Reported: each against the paper's 0.68 s at 10 G, and divided by the vessel per
 Uses the runs of fig10_cv_G.py (made when missing).
 
   validation/paper/fig11_circulation_G.py [--quick] [--end 5.3]"""
-import argparse
 import sys
 
 import matplotlib
@@ -19,9 +18,7 @@ from fig10_cv_G import GS, runs_for  # noqa: E402
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
-    p.add_argument("--end", type=float, default=5.3)
+    p = pr.parser(__doc__)
     a = p.parse_args()
     runs = runs_for(a.quick, a.end)
     rows, exact, paper = [], [], []

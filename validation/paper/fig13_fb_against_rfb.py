@@ -7,7 +7,6 @@ against the paper's absolute value. Default: the reduced slices (FB 10 s, RFB 5 
 --full: the paper's whole vessel and box (hours: cases/rfb-paper on 2 ranks, cases/fb-paper).
 
   validation/paper/fig13_fb_against_rfb.py [--quick] [--full] [--fb-end 10.8] [--rfb-end 5.3]"""
-import argparse
 import sys
 
 import matplotlib
@@ -21,11 +20,10 @@ PAPER_RATIO = pr.PAPER_CIRCULATION["FB"] / pr.PAPER_CIRCULATION["RFB 10 G"]
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    pr.quick_argument(p)
+    p = pr.parser(__doc__, end=False)
     p.add_argument("--full", action="store_true", help="the whole vessel and box instead of the slices")
     p.add_argument("--fb-end", type=float, default=pr.FB_END)
-    p.add_argument("--rfb-end", type=float, default=5.3)
+    p.add_argument("--rfb-end", type=float, default=pr.RFB_END)
     a = p.parse_args()
     variant = "full" if a.full else "reduced"
     if a.full or a.fb_end != pr.FB_END:

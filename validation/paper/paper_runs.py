@@ -205,6 +205,15 @@ def write_result(figure, items, rows, header, quick, argv, runs):
     return 1 if failed else 0
 
 
-def quick_argument(parser):
-    parser.add_argument("--quick", action="store_true",
-                        help=f"runs of {QUICK_END} s into validation/run/paper-quick/: checks the pipeline, asserts nothing")
+RFB_END = 5.3  # s: the RFB runs of the figures, 5 s of coating from 0.3 s
+
+
+def parser(doc, end=True):
+    """The figure scripts' command line: --quick, and --end (the RFB runs' length) unless end=False."""
+    import argparse
+    p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--quick", action="store_true",
+                   help=f"runs of {QUICK_END} s into validation/run/paper-quick/: checks the pipeline, asserts nothing")
+    if end:
+        p.add_argument("--end", type=float, default=RFB_END, help="simulated time of the RFB runs, s (spray on at 0.3 s)")
+    return p
