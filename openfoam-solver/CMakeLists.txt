@@ -39,6 +39,23 @@ add_test(NAME packed_bed_frozen_from_liggghts_restart_matches_ergun
           --restart-from $<TARGET_FILE:liggghts-rfb>)
 set_tests_properties(packed_bed_frozen_from_liggghts_restart_matches_ergun PROPERTIES LABELS integration)
 
+# Two-way coupling pinned by closed forms (tests/tools/coupled_single_particle.py): LIGGGHTS
+# particles in a one-cell column reach the drag law's terminal velocity (settling, upflow), share
+# a cell's force by their sizes (shares); the gas-side sink from the written fields equals the
+# forces LIGGGHTS holds, the solid volume LIGGGHTS' own, the column's momentum the particles' force.
+foreach(scenario settling upflow shares)
+  foreach(model A B)
+    foreach(np 1 2)
+      add_test(NAME coupled_single_particle_${scenario}_matches_drag_law_model${model}_np${np}
+        COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_single_particle.py
+                --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+                --project-dir ${RFB_OPENFOAM_PROJECT_DIR} --model ${model} --np ${np} --scenario ${scenario})
+      set_tests_properties(coupled_single_particle_${scenario}_matches_drag_law_model${model}_np${np} PROPERTIES
+        LABELS integration PROCESSORS ${np} TIMEOUT 300)
+    endforeach()
+  endforeach()
+endforeach()
+
 # The reduced coupled RFB case, short, serial and on two ranks: it must stay bounded.
 foreach(np 1 2)
   add_test(NAME rfb_reduced_coupled_case_stays_bounded_np${np}
@@ -91,5 +108,5 @@ endforeach()
 # The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
-  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
 endforeach()
