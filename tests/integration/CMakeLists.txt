@@ -6,8 +6,11 @@ add_executable(rfbLiggghtsTests
   test_fix_spray_coating.cpp
   test_contact_law.cpp
   test_restart.cpp
+  paper_contact.cpp
   $<TARGET_OBJECTS:rfbBcastHook>)
 target_link_libraries(rfbLiggghtsTests PRIVATE rfbLiggghtsStyles GTest::gtest)
+# The contact benchmarks include the cases' own parameter files (paper_contact.h).
+target_compile_definitions(rfbLiggghtsTests PRIVATE RFB_CASES_COMMON_DIR="${PROJECT_SOURCE_DIR}/cases/common")
 set_target_properties(rfbLiggghtsTests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(rfbLiggghtsTests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 
@@ -43,4 +46,10 @@ foreach(line IN LISTS _bad_cases)
     COMMAND ${Python3_EXECUTABLE} ${RFB_TOOLS}/run_bad_input.py --binary $<TARGET_FILE:liggghts-rfb>
             --cases ${PROJECT_SOURCE_DIR}/tests/bad_input/cases.txt --case ${name})
   set_tests_properties(bad_input_${name} PROPERTIES LABELS integration)
+endforeach()
+
+# The tools launch MPI runs with the build's launcher (tests/tools/mpi_launch.py).
+get_property(_rfbTests DIRECTORY PROPERTY TESTS)
+foreach(_test IN LISTS _rfbTests)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
 endforeach()
