@@ -48,6 +48,11 @@ void addPaperParticle(LiggghtsSession& session, int tag, const rfb::Vector3& x, 
                     " units box");
     session.command("set atom " + std::to_string(tag) + " diameter ${d} density ${rho} vx " + number(v.x) +
                     " vy " + number(v.y) + " vz " + number(v.z));
+    setAngularVelocity(session, tag, spin);
+}
+
+void setAngularVelocity(LiggghtsSession& session, int tag, const rfb::Vector3& spin)
+{
     // LIGGGHTS 3.8's `set` has no omega keyword: write the particle's spin directly.
     LAMMPS_NS::Atom* atom = session.lmp->atom;
     const int i = atom->map(tag);

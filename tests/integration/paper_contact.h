@@ -24,6 +24,7 @@ double variable(LiggghtsSession& session, const std::string& name);
 void addPaperParticle(LiggghtsSession& session, int tag, const rfb::Vector3& x, const rfb::Vector3& v,
                       const rfb::Vector3& spin = {});
 rfb::Vector3 angularVelocity(const LiggghtsSession& session, int tag);
+void setAngularVelocity(LiggghtsSession& session, int tag, const rfb::Vector3& spin);
 
 // An open CSV file in the folder named by RFB_BENCHMARK_OUT, or null when it is not set: the
 // benchmark tests write the points that validation/dem_benchmarks.py plots.

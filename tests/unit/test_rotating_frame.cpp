@@ -15,6 +15,24 @@ constexpr double dt = 1.5e-5;           // paper, DEM time step
 double omegaForG(double g) { return std::sqrt(g * 9.81 / vesselRadius); }
 
 double distance(const Vector3& a, const Vector3& b) { return rfb::norm(a - b); }
+
+// The references are written here, not taken from RotatingFrame: a lab point seen from a frame
+// that turns at omega (unit axis k, rate w) about `origin` is turned by -w t (Rodrigues).
+Vector3 turned(const Vector3& v, const Vector3& k, double angle)
+{
+    return v * std::cos(angle) + rfb::cross(k, v) * std::sin(angle) + k * (rfb::dot(k, v) * (1 - std::cos(angle)));
+}
+Vector3 labPointSeenFromFrame(const Vector3& p, const Vector3& omega, const Vector3& origin, double t)
+{
+    const double w = rfb::norm(omega);
+    return origin + turned(p - origin, omega / w, -w * t);
+}
+// 0.5 |v|^2 - 0.5 |w x r|^2: conserved by free flight in the frame.
+double jacobi(const Vector3& omega, const Vector3& origin, const Vector3& x, const Vector3& v)
+{
+    const Vector3 s = rfb::cross(omega, x - origin);
+    return 0.5 * rfb::dot(v, v) - 0.5 * rfb::dot(s, s);
+}
 }  // namespace
 
 TEST(RotatingFrame, omega_for_paper_gravity_levels)
@@ -27,13 +45,13 @@ TEST(RotatingFrame, free_flight_matches_lab_straight_line_seen_from_frame)
 {
     const RotatingFrame frame({0, 40.0, 0}, {0.01, 0, -0.02});
     const Vector3 x0{0.03, 0.01, 0.02}, v0{0.5, -0.2, 1.0};
-    const Vector3 labVelocity = v0 + rfb::cross(frame.omega(), x0 - frame.origin());
+    const Vector3 labVelocity = v0 + rfb::cross(Vector3{0, 40.0, 0}, x0 - Vector3{0.01, 0, -0.02});
     Vector3 x = x0, v = v0;
     const FreeFlight flight(frame, dt);
     const int steps = 5000;
     for (int i = 0; i < steps; ++i) flight.advance(x, v);
     const double t = steps * dt;
-    const Vector3 expected = frame.labPointToFrame(x0 + labVelocity * t, frame.rate() * t);
+    const Vector3 expected = labPointSeenFromFrame(x0 + labVelocity * t, {0, 40.0, 0}, {0.01, 0, -0.02}, t);
     EXPECT_LT(distance(x, expected), 1e-12) << "x=" << x.x << "," << x.y << "," << x.z;
 }
 
@@ -66,10 +84,10 @@ TEST(RotatingFrame, centrifugal_only_conserves_jacobi_integral_without_secular_d
 {
     const RotatingFrame frame({0, 0, 5.0}, {0, 0, 0}, true, false);
     Vector3 x{0.01, 0.002, 0}, v{-0.01, 0.03, 0.1};
-    const double jacobi0 = frame.jacobiIntegral(x, v);
+    const double jacobi0 = jacobi({0, 0, 5.0}, {}, x, v);
     const FreeFlight flight(frame, dt);
     for (int i = 0; i < 20000; ++i) flight.advance(x, v);
-    EXPECT_NEAR(frame.jacobiIntegral(x, v), jacobi0, 1e-12 * std::fabs(jacobi0) + 1e-15);
+    EXPECT_NEAR(jacobi({0, 0, 5.0}, {}, x, v), jacobi0, 1e-12 * std::fabs(jacobi0) + 1e-15);
 }
 
 TEST(RotatingFrame, lab_gravity_rides_exactly_in_the_complete_frame)
@@ -83,11 +101,11 @@ TEST(RotatingFrame, lab_gravity_rides_exactly_in_the_complete_frame)
     double angle = 0.0;
     const int steps = 10000;
     for (int i = 0; i < steps; ++i) {
-        flight.advance(x, v, frame.labToFrame(gLab, angle));
+        flight.advance(x, v, turned(gLab, {0, 1, 0}, -angle));  // lab gravity seen from the frame
         angle += frame.rate() * dt;
     }
     const double t = steps * dt;
-    const Vector3 expected = frame.labPointToFrame(x0 + gLab * (0.5 * t * t), angle);
+    const Vector3 expected = labPointSeenFromFrame(x0 + gLab * (0.5 * t * t), frame.omega(), {}, t);
     EXPECT_LT(distance(x, expected), 1e-12 * vesselRadius * 1e3);
 }
 
@@ -116,9 +134,22 @@ TEST(RotatingFrame, complete_frame_jacobi_integral_has_no_secular_drift)
     // the rounding of the step rotation, ~1e-16 per step.
     const RotatingFrame frame({0, omegaForG(10.0), 0}, {0, 0, 0});
     Vector3 x{0.05, 0.01, 0.002}, v{0.3, -0.1, 0.2};
-    const double jacobi0 = frame.jacobiIntegral(x, v);
+    const double jacobi0 = jacobi(frame.omega(), {}, x, v);
     const FreeFlight flight(frame, dt);
     for (int i = 0; i < 10000; ++i) flight.advance(x, v);  // the particle flies off and back
-    const double drift = std::fabs(frame.jacobiIntegral(x, v) - jacobi0) / std::fabs(jacobi0);
+    const double drift = std::fabs(jacobi(frame.omega(), {}, x, v) - jacobi0) / std::fabs(jacobi0);
     EXPECT_LT(drift, 1e-11) << "relative Jacobi drift " << drift;
+}
+
+TEST(RotatingFrame, lab_to_frame_turns_by_minus_angle_about_a_tilted_axis)
+{
+    // The kernel's transforms against Rodrigues' formula written above, for an axis that is not
+    // a coordinate axis (the fix's tests all turn about y).
+    const Vector3 omega{3.0, -1.0, 2.0}, origin{0.01, -0.02, 0.03};
+    const RotatingFrame frame(omega, origin);
+    const double angle = 2.3, t = angle / rfb::norm(omega);
+    const Vector3 p{0.05, 0.01, -0.04}, v{0.3, -0.7, 0.2};
+    EXPECT_LT(distance(frame.labPointToFrame(p, angle), labPointSeenFromFrame(p, omega, origin, t)), 1e-15);
+    EXPECT_LT(distance(frame.labToFrame(v, angle), turned(v, omega / rfb::norm(omega), -angle)), 1e-15);
+    EXPECT_LT(distance(frame.framePointToLab(frame.labPointToFrame(p, angle), angle), p), 1e-15);
 }
