@@ -21,13 +21,19 @@ if(RFB_WITH_LIGGGHTS)
   add_subdirectory(integration)
 endif()
 
-# Rank-crossing kernels: the same test on 1 and 2 ranks.
-add_executable(rfbMpiUnitTests unit/test_particle_router.cpp)
+# Rank-crossing kernels: the same test on 1 and 2 ranks, with the build's MPI launcher (FindMPI);
+# the test's main fails unless it got the ranks asked for (--expected-ranks).
+add_executable(rfbMpiUnitTests unit/test_particle_router.cpp integration/mpi_gtest_main.cpp)
 target_link_libraries(rfbMpiUnitTests PRIVATE rfbCoupling GTest::gtest)
-find_program(MPIRUN_EXECUTABLE NAMES mpirun REQUIRED)
+set(RFB_MPIEXEC_FLAGS "")
+execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _mpiexecVersion ERROR_VARIABLE _mpiexecVersion)
+if(_mpiexecVersion MATCHES "Open MPI|OpenRTE")
+  set(RFB_MPIEXEC_FLAGS --allow-run-as-root)  # Open MPI's, needed as root (docs/dependencies.md#runtime-quirks)
+endif()
 foreach(np 1 2)
   add_test(NAME particle_router_and_voidage_np${np}
-    COMMAND ${MPIRUN_EXECUTABLE} --allow-run-as-root -np ${np} $<TARGET_FILE:rfbMpiUnitTests>)
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${RFB_MPIEXEC_FLAGS} ${MPIEXEC_PREFLAGS}
+            $<TARGET_FILE:rfbMpiUnitTests> ${MPIEXEC_POSTFLAGS} --expected-ranks=${np})
   set_tests_properties(particle_router_and_voidage_np${np} PROPERTIES LABELS unit PROCESSORS ${np})
 endforeach()
 
@@ -55,8 +61,9 @@ add_test(NAME coupled_lab_and_rotating_frames_agree_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
 set_tests_properties(coupled_lab_and_rotating_frames_agree_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 
-# The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh).
+# The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh),
+# drivers and tools its MPI launcher (tests/tools/mpi_launch.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
-  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin)
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
 endforeach()

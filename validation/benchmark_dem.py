@@ -11,7 +11,9 @@ Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s 
 Each runs --steps steps on 1 and 2 ranks; the configurations are interleaved and repeated
 (--repeats) so that the machine's drift hits all alike; the median loop time is reported, as
 microseconds per particle-step (wall time / (steps x particles)) and as ratios.
-Writes a Markdown table to --out (default build/benchmarks/dem_benchmark.md) and prints it."""
+Writes a Markdown table to --out (default build/benchmarks/dem_benchmark.md) and prints it.
+A benchmark, a study: it asserts nothing (exit 0 whatever the timings; non-zero only when a run
+fails)."""
 import argparse
 import os
 import re

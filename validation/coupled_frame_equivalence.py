@@ -14,7 +14,8 @@ runs whose spun-up beds differ only by the random seed of their initial velociti
 A statistic passes when |lab - rotating| <= --factor x |seed 2 - rotating| (default 3): the
 frames agree within the scatter that a different bed of the same statistics shows. Writes
 validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... with --quick).
-Exit 0: all pass; 1: one fails; 2: a run failed.
+Exit 0: all pass; 1: one fails; 2: a run failed. With --quick a study: it asserts nothing (the
+statistics are evaluated and written, but short runs show no trend; only a failed run fails).
 
   validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--quick]"""
 import csv

@@ -6,8 +6,8 @@ annulus mesh of the coupled case; gas enters at r = R at u0 (below u_mf) radiall
 inlet - outlet pressure drop minus the freeboard's Bernoulli part is compared with
     dP = 150 mu (1-e)^2/(e^3 d^2) u0 R ln(R/r_i) + 1.75 rho (1-e)/(e^3 d) u0^2 R^2 (1/r_i - 1/R),
 r_i and e from the dump (cases/rfb-dem/postprocess.py: analyse_bed: e is the bulk voidage,
-the median of the interior 1 mm bins). A study, not a pass/fail test unless --tolerance is
-given: the ratio depends on the radial cell size against d and on the voidage method, since
+the median of the interior 1 mm bins). Without --tolerance a study: it asserts nothing (exit 0
+whatever the ratio); with --tolerance it exits 1 when the ratio is off 1 by more. The ratio depends on the radial cell size against d and on the voidage method, since
 the bed's voidage is not uniform (looser at the distributor wall and at the free surface,
 whose cell is partly empty) and Ergun's (1-e)^2/e^3 is steep (validation/README.md).
 

@@ -15,6 +15,8 @@ over u0 <= 0.5 u_mf) meets its fluidized plateau (the mean over the last 20 % of
 the classic reading of a fluidization curve; u_mf(surface) where the packed bed's local
 Ergun gradient at r_i equals the local weight (the surface starts to move: an RFB fluidizes
 from its free surface outward). Reported next to u_mf(Wen & Yu, omega^2 R) of build/bin/rfb-umf.
+Without --check a study: it asserts nothing (exit 0 whatever it measures; non-zero only when the
+run fails or the ramp cannot be read); --check asserts u_mf(ramp) and the plateau.
 
   validation/rfb_umf_ramp.py [--G 10] [--multiple 1.5] [--ramp 1.0] [--run-dir DIR] [--reuse]
 """

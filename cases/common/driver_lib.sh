@@ -1,10 +1,13 @@
 # Shared by the case drivers (cases/common/run_rfb_coupled.sh, run_fb_coupled.sh,
 # cases/rfb-dem/Allrun); source it, do not run it. Sets ROOT (the project), BIN (its
 # executables: $RFB_BIN when set, as ctest sets it to its own build's bin/, else build/bin), PYTHON (Debian's, which has numpy and matplotlib; override with PYTHON=...),
-# WM_PROJECT_DIR for Debian's OpenFOAM tools, and the option checks every driver uses.
+# MPIEXEC (the MPI launcher: $RFB_MPIEXEC when set, as ctest sets it to the build's, else mpirun),
+# WM_PROJECT_DIR for Debian's OpenFOAM tools, the option checks every driver uses, and the
+# run helpers (mpi_launch, run_logged, check_ranks).
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 BIN="${RFB_BIN:-$ROOT/build/bin}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
+MPIEXEC="${RFB_MPIEXEC:-mpirun}"
 export WM_PROJECT_DIR=/usr/share/openfoam
 
 die() { echo "Allrun: error: $*" >&2; exit 2; }
@@ -15,3 +18,44 @@ number() {  # number NAME VALUE: a plain non-negative decimal (1, 1.5, .5, 1e-3)
 }
 positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
 integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
+
+mpi_launch() {  # mpi_launch N: sets the array launch to the command prefix that starts N MPI ranks
+    command -v "$MPIEXEC" >/dev/null ||
+        die "--np $1 needs the MPI launcher '$MPIEXEC' (apt-get install openmpi-bin, or set RFB_MPIEXEC)"
+    launch=("$MPIEXEC" -n "$1")
+    local version
+    version=$("$MPIEXEC" --version 2>&1) || true
+    if [[ "$version" == *"Open MPI"* || "$version" == *OpenRTE* ]]; then  # its own flags (docs/dependencies.md#runtime-quirks)
+        if [[ "$(id -u)" == 0 ]]; then launch+=(--allow-run-as-root); fi
+        if [[ "$1" -gt "$(nproc)" ]]; then launch+=(--oversubscribe); fi
+    fi
+}
+
+run_logged() {  # run_logged [--all] NAME LOG COMMAND...: runs COMMAND, its output into LOG and on the
+    # screen (only its progress and error lines unless --all); when COMMAND fails, exits with
+    # COMMAND's own status and a message naming NAME, the status and LOG
+    local all=0
+    if [[ "$1" == --all ]]; then all=1; shift; fi
+    local name="$1" log="$2" statuses=()
+    shift 2
+    if [[ "$all" == 1 ]]; then
+        { "$@" 2>&1 | tee "$log"; statuses=("${PIPESTATUS[@]}"); } || true
+    else
+        { "$@" 2>&1 | tee "$log" | { grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true; }
+          statuses=("${PIPESTATUS[@]}"); } || true
+    fi
+    if [[ "${statuses[0]}" != 0 ]]; then
+        echo "Allrun: error: $name failed with exit status ${statuses[0]}: see $log" >&2
+        exit "${statuses[0]}"
+    fi
+    [[ "${statuses[1]}" == 0 ]] || die "could not write $log (tee exit status ${statuses[1]})"
+}
+
+check_ranks() {  # check_ranks LOG N: dies unless LOG says that its run used N MPI ranks
+    # (OpenFOAM's header "nProcs : N", LIGGGHTS' "A by B by C MPI processor grid")
+    local counts
+    counts=$(awk '/^nProcs *: *[0-9]+ *$/ { print $3 }
+                  /^ *[0-9]+ by [0-9]+ by [0-9]+ MPI processor grid/ { print $1 * $3 * $5 }' "$1" | sort -u | tr '\n' ' ')
+    [[ -n "$counts" ]] || die "$1 states no MPI rank count: cannot tell whether the run used $2 ranks"
+    [[ "$counts" == "$2 " ]] || die "asked for $2 MPI ranks, but $1 says the run used ${counts% }"
+}

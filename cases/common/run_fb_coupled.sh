@@ -6,12 +6,14 @@
 #      (cases/fb-paper/DEM/in.settle) -> bed_settled.restart, run_info.txt (depth, periodic, N,
 #      height, settled bed height)
 #   2. coupled: copies the template cases/common/fb_cfd into a run folder, fills in
-#      couplingProperties, makes the box mesh (fb_mesh.py), runs cfdDemFoam (serial or mpirun
-#      -parallel), converts to VTK and plots (cases/fb-paper/plot_fb.py).
+#      couplingProperties, makes the box mesh (fb_mesh.py), runs cfdDemFoam (serial, or -parallel
+#      under the MPI launcher $RFB_MPIEXEC, default mpirun), converts to VTK and plots
+#      (cases/fb-paper/plot_fb.py).
+# A failed step stops the driver with that step's exit status and its log's name.
 set -euo pipefail
 
 COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, WM_PROJECT_DIR; die, need, number
+source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, MPIEXEC, WM_PROJECT_DIR; die, need, number, mpi_launch, run_logged, check_ranks
 FBDIR="$ROOT/cases/fb-paper"
 
 usage() {
@@ -21,7 +23,8 @@ Usage: Allrun [options]
   --full             the paper's box: 30000 particles, depth 0.051 m, covers (default)
   --umf-multiple M   superficial gas velocity u0 = M u_mf(1 G) (default 1.8, the paper's)
   --end T            coupled simulated time in s (default: reduced 2.0, full 5.0)
-  --np N             MPI ranks for the settle and the coupled run (default 1)
+  --np N             MPI ranks for the settle and the coupled run (default 1; the launcher is
+                     $RFB_MPIEXEC, default mpirun)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
@@ -116,9 +119,8 @@ for tool in blockMesh foamToVTK; do command -v "$tool" >/dev/null || die "$tool 
 "$PYTHON" -c "import numpy, matplotlib" 2>/dev/null || die "$PYTHON cannot import numpy and matplotlib"
 launch=()
 if [[ "$np" -gt 1 ]]; then
-    command -v mpirun >/dev/null || die "--np $np needs mpirun (openmpi-bin)"
+    mpi_launch "$np"
     for tool in decomposePar reconstructPar; do command -v "$tool" >/dev/null || die "$tool (OpenFOAM) not on PATH"; done
-    launch=(mpirun --allow-run-as-root -np "$np"); [[ "$np" -gt 2 ]] && launch+=(--oversubscribe)
 fi
 dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
 if [[ "$variant" == full ]]; then
@@ -153,7 +155,9 @@ if [[ -z "$restart" ]]; then
         "${launch[@]}" "$BIN/liggghts-rfb" -in "$FBDIR/DEM/in.settle" -log "$settleDir/log.liggghts" \
             -var settle "$settle" -var depth "$depth" -var height "$height" -var periodic "$periodic" \
             -var data "$settleDir/bed_initial.data" -var out "$settleDir" -var fbDir "$FBDIR" -var commonDir "$COMMON" \
-            > "$settleDir/screen.txt" 2>&1 || die "LIGGGHTS settle failed (see $settleDir/log.liggghts, screen.txt)"
+            > "$settleDir/screen.txt" 2>&1 ||
+            { status=$?; echo "Allrun: error: LIGGGHTS settle failed with exit status $status: see $settleDir/screen.txt" >&2; exit "$status"; }
+        check_ranks "$settleDir/screen.txt" "$np"
         wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
         echo "wall_total_s=$wall" >> "$settleDir/run_info.txt"
         "$PYTHON" "$FBDIR/settle_post.py" "$settleDir" || die "settle post-processing failed"
@@ -241,16 +245,17 @@ echo "Allrun: $variant FB, $N particles, 1 G, u0 = $u0 m/s = $multiple u_mf (u_m
      "viscous $viscous, voidage $voidage, fluid velocity $fluidVelocity, ramp $ramp s, $end s, np $np -> $runDir"
 start=$(date +%s.%N)
 if [[ "$np" -gt 1 ]]; then
-    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"
-    "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel \
-        2>&1 | tee "$runDir/log.cfdDemFoam" | grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
-    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
-    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed"
+    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
+    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
 else
-    "$BIN/cfdDemFoam" -case "$runDir" 2>&1 | tee "$runDir/log.cfdDemFoam" | \
-        grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
+    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
 fi
-grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
+grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam exited 0 but did not finish (no End): see $runDir/log.cfdDemFoam"
+check_ranks "$runDir/log.cfdDemFoam" "$np"
+if [[ -f "$runDir/screen.liggghts" ]]; then check_ranks "$runDir/screen.liggghts" "$np"; fi
+if [[ "$np" -gt 1 ]]; then
+    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed: see $runDir/log.reconstructPar"
+fi
 wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
 echo "wall_coupled_s=$wall" >> "$runDir/run_info.txt"
 echo "Allrun: cfdDemFoam took $wall s"

@@ -2,11 +2,12 @@
 # Coupled RFB case driver (used by cases/rfb-reduced/Allrun and cases/rfb-paper/Allrun):
 # copies the template cases/common/rfb_cfd into a run folder, fills in couplingProperties,
 # makes the annulus mesh, starts from the spun-up DEM bed of cases/rfb-dem, runs cfdDemFoam
-# (serial or mpirun -parallel), converts to VTK and plots.
+# (serial, or -parallel under the MPI launcher $RFB_MPIEXEC, default mpirun), converts to VTK and
+# plots. A failed step stops the driver with that step's exit status and its log's name.
 set -euo pipefail
 
 COMMON="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, WM_PROJECT_DIR; die, need, number
+source "$COMMON/driver_lib.sh"  # ROOT, BIN, PYTHON, MPIEXEC, WM_PROJECT_DIR; die, need, number, mpi_launch, run_logged, check_ranks
 
 usage() {
     cat <<USAGE
@@ -28,7 +29,7 @@ Usage: Allrun [options]
   --cone-height H    spray cone height in m (default: the packed inner bed radius, measured on the
                      spun-up bed the run starts from)
   --half-angle DEG   spray cone half-angle in degrees (default 30)
-  --np N             MPI ranks (default 1)
+  --np N             MPI ranks (default 1; the launcher is $RFB_MPIEXEC, default mpirun)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
@@ -104,6 +105,8 @@ number --coat-start "$coatStart"
 awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 write=$("$PYTHON" -c "print(min(0.05, float('$end')))")  # at least the last time is written
 for tool in "$BIN/cfdDemFoam" "$BIN/rfb-umf"; do [[ -x "$tool" ]] || die "$tool not built: run scripts/setup.sh"; done
+launch=()
+if [[ "$np" -gt 1 ]]; then mpi_launch "$np"; fi
 
 if [[ -z "$restart" ]]; then
     # the bed spun up at this run's G: cases/rfb-dem/run/<variant>-<frame> at 10 G, ...-G<G> otherwise
@@ -114,7 +117,8 @@ if [[ -z "$restart" ]]; then
         echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only, $G G)"
         demArgs=(--frame "$frame" --coat 0 --np "$np" --G "$G" --run-dir "$bedDir")
         [[ "$variant" == full ]] && demArgs+=(--full)
-        "$ROOT/cases/rfb-dem/Allrun" "${demArgs[@]}"
+        "$ROOT/cases/rfb-dem/Allrun" "${demArgs[@]}" ||
+            { status=$?; echo "Allrun: error: the spin-up (cases/rfb-dem/Allrun) failed with exit status $status" >&2; exit "$status"; }
     fi
 fi
 [[ -f "$restart" ]] || die "spun-up DEM bed $restart not found"
@@ -194,16 +198,16 @@ echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 
 echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, spray on at t = $coatStart s"
 start=$(date +%s)
 if [[ "$np" -gt 1 ]]; then
-    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed"
-    extra=(); [[ "$np" -gt 2 ]] && extra=(--oversubscribe)
-    mpirun --allow-run-as-root "${extra[@]}" -np "$np" "$BIN/cfdDemFoam" -case "$runDir" -parallel \
-        2>&1 | tee "$runDir/log.cfdDemFoam" | grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
-    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
-    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed"
+    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
+    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
 else
-    "$BIN/cfdDemFoam" -case "$runDir" 2>&1 | tee "$runDir/log.cfdDemFoam" | \
-        grep --line-buffered -E "^progress:|FOAM FATAL|ERROR" || true
-    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam did not finish: see $runDir/log.cfdDemFoam"
+    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
+fi
+grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam exited 0 but did not finish (no End): see $runDir/log.cfdDemFoam"
+check_ranks "$runDir/log.cfdDemFoam" "$np"
+if [[ -f "$runDir/screen.liggghts" ]]; then check_ranks "$runDir/screen.liggghts" "$np"; fi
+if [[ "$np" -gt 1 ]]; then
+    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed: see $runDir/log.reconstructPar"
 fi
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"

@@ -1,13 +1,17 @@
 #!/usr/bin/python3
 """liggghts-rfb must behave exactly like /usr/bin/liggghts on a stock input (no style of ours).
 
-Runs both on the same input (serially, or with mpirun -np N) and compares their dumps byte for
-byte. Exit 0 when identical; 1 with the first differing line otherwise."""
+Runs both on the same input (serially, or on N ranks with the build's MPI launcher,
+tests/tools/mpi_launch.py), checks that each run used the N ranks asked for (LIGGGHTS' "MPI
+processor grid" line) and compares their dumps byte for byte. Exit 0 when identical; 1 with the
+first differing line, or when a run failed or used another number of ranks."""
 import argparse
 import os
 import subprocess
 import sys
 import tempfile
+
+import mpi_launch
 
 COMMON = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "cases", "common"))
 
@@ -16,12 +20,13 @@ def run(binary, script, inputs, workdir, np):
     dump = os.path.join(workdir, "dump.txt")
     cmd = [binary, "-in", script, "-var", "inputs", inputs, "-var", "common", COMMON, "-var", "dump", dump,
            "-log", os.path.join(workdir, "log.liggghts"), "-screen", os.path.join(workdir, "screen.txt")]
-    if np > 1:
-        cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd
-    result = subprocess.run(cmd, cwd=workdir, timeout=600, capture_output=True, text=True, errors="replace")
+    result = subprocess.run(mpi_launch.command(cmd, np), cwd=workdir, timeout=600, capture_output=True, text=True,
+                            errors="replace")
+    screen_path = os.path.join(workdir, "screen.txt")
+    screen = open(screen_path, errors="replace").read() if os.path.exists(screen_path) else ""
     if result.returncode != 0:
-        screen = open(os.path.join(workdir, "screen.txt")).read() if os.path.exists(os.path.join(workdir, "screen.txt")) else ""
         sys.exit(f"{binary} failed with exit code {result.returncode}:\n{screen[-2000:]}{result.stderr[-2000:]}")
+    mpi_launch.assert_ranks(screen, np, f"{binary} ({screen_path})")
     with open(dump) as f:
         return f.read().splitlines()
 

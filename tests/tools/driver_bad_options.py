@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The coupled case drivers (cases/rfb-reduced/Allrun, cases/fb-paper/Allrun) refuse each bad
-option value with exit status 2 and a message naming the option, before they run or write
-anything (the run folder given stays absent)."""
+option value with exit status 2 and an error line "Allrun: error: <message>" naming the option,
+before they run or write anything (the run folder given stays absent). A case whose message is
+empty or does not name its option is refused: it would pass on any error."""
 import os
 import subprocess
 import sys
@@ -21,18 +22,25 @@ CASES = [
     (RFB, ["--track-seed", "x"], "--track-seed expects a positive integer, got 'x'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
+    # the MPI launcher is $RFB_MPIEXEC (cases/common/driver_lib.sh): a missing one is named
+    (RFB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
+    (FB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
 ]
 
 
 def main():
     failures = []
     with tempfile.TemporaryDirectory() as work:
-        for k, (driver, options, message) in enumerate(CASES):
+        for k, (driver, options, message, *env) in enumerate(CASES):
+            name = f"{os.path.basename(os.path.dirname(driver))} {' '.join(options)}"
+            if not message.strip() or options[0] not in message:
+                failures.append(f"{name}: the expected message {message!r} does not name the option {options[0]}")
+                continue
             run_dir = os.path.join(work, f"run{k}")
             r = subprocess.run([driver] + options + ["--run-dir", run_dir], capture_output=True, text=True,
-                               timeout=120, stdin=subprocess.DEVNULL)
-            name = f"{os.path.basename(os.path.dirname(driver))} {' '.join(options)}"
-            if r.returncode != 2 or message not in r.stderr:
+                               timeout=120, stdin=subprocess.DEVNULL, env=dict(os.environ, **(env[0] if env else {})))
+            errors = [l for l in r.stderr.splitlines() if l.startswith("Allrun: error: ")]
+            if r.returncode != 2 or not any(l.startswith("Allrun: error: " + message) for l in errors):
                 failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 2 and {message!r}")
             elif os.path.exists(run_dir):
                 failures.append(f"{name}: refused, but wrote {run_dir}")

@@ -97,7 +97,11 @@ def profile(case, time):
         r = math.hypot(c[0], c[2])
         # theta is right-handed about +y (rfb_mesh.py): e_theta = (z, 0, -x)/r, the vessel's sense
         rings.setdefault(round(r, 9), []).append(((u[0] * c[0] + u[2] * c[2]) / r, (u[0] * c[2] - u[2] * c[0]) / r, pk))
-    return [(r,) + tuple(sum(v[i] for v in ring) / len(ring) for i in range(3)) for r, ring in sorted(rings.items())]
+    rows = [(r,) + tuple(sum(v[i] for v in ring) / len(ring) for i in range(3)) for r, ring in sorted(rings.items())]
+    if not rows or not all(math.isfinite(x) for row in rows for x in row):
+        # a NaN would slip through every max() and <= below: fail on it here
+        sys.exit(f"{case}/{time}: no cells, or a non-finite velocity or pressure")
+    return rows
 
 
 def compare(rows, swirl, frame, skip_outlet):

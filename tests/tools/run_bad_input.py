@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """One bad-input case: liggghts-rfb must stop with a non-zero exit (not a crash, not a hang)
-and an error that contains the expected text, which names the offending keyword."""
+and an ERROR line that contains the expected text, which names the offending keyword, fix or
+file (the case's third field in tests/bad_input/cases.txt; an empty one is refused)."""
 import argparse
 import os
 import subprocess
@@ -32,11 +33,16 @@ def main():
     with open(args.cases) as f:
         for line in f:
             if line.strip() and not line.startswith("#"):
-                name, lines, expected = line.rstrip("\n").split("|")
+                fields = line.rstrip("\n").split("|")
+                if len(fields) != 3:
+                    sys.exit(f"{args.cases}: '{line.strip()}' is not 'name|input lines|expected error text'")
+                name, lines, expected = fields
                 cases[name] = (lines.split(";"), expected)
     if args.case not in cases:
         sys.exit(f"no case '{args.case}' in {args.cases}")
     lines, expected = cases[args.case]
+    if not expected.strip():
+        sys.exit(f"case {args.case}: the expected error text is empty: it would match any error")
     common = os.path.join(os.path.dirname(os.path.abspath(args.cases)), "..", "..", "cases", "common")
     with tempfile.TemporaryDirectory() as work:
         script = os.path.join(work, "in.bad")
@@ -53,9 +59,12 @@ def main():
     if result.returncode < 0 or result.returncode >= 128:
         sys.exit(f"crashed (exit {result.returncode}) instead of a clean error\n{output[-1500:]}")
     error_lines = [l for l in output.splitlines() if "ERROR" in l]
-    if expected not in output:
-        sys.exit(f"error does not say '{expected}'; it said:\n" + "\n".join(error_lines or output.splitlines()[-10:]))
-    print(f"ok: exit {result.returncode}: {error_lines[0] if error_lines else expected}")
+    if not error_lines:
+        sys.exit(f"exit {result.returncode} without an ERROR line:\n" + "\n".join(output.splitlines()[-10:]))
+    matching = [l for l in error_lines if expected in l]
+    if not matching:
+        sys.exit(f"the error does not say '{expected}'; it said:\n" + "\n".join(error_lines))
+    print(f"ok: exit {result.returncode}: {matching[0]}")
 
 
 if __name__ == "__main__":

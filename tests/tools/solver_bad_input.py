@@ -1,7 +1,10 @@
 #!/usr/bin/python3
-"""cfdDemFoam must stop with a non-zero exit and a message naming the dictionary entry for each
-bad couplingProperties value (on the packed-bed case), and with the reason when a cell is
-overfilled with particles."""
+"""cfdDemFoam must stop with a non-zero exit (not a crash) and a FOAM FATAL error whose text names
+the offending entry and value, for each bad couplingProperties value (on the packed-bed case);
+for a dictionary entry the error must also name the file (couplingProperties, with its line).
+Not dictionary entries: the reason when a cell is overfilled with particles, the rank count
+when started on 2 ranks without -parallel (the build's MPI launcher, tests/tools/mpi_launch.py),
+and the file when the frozen particles cannot be read."""
 import argparse
 import os
 import shutil
@@ -9,31 +12,48 @@ import subprocess
 import sys
 import tempfile
 
+import mpi_launch
+
 CASES = {
-    "model": ("model           A;", "model           C;", "model C is unknown"),
-    "dragModel": ("dragModel       ErgunWenYu;", "dragModel       Stokes;", "dragModel Stokes is unknown"),
-    "voidageMethod": ("voidageMethod   centre;", "voidageMethod   smooth;", "voidageMethod smooth is unknown"),
+    "model": ("model           A;", "model           C;", "model C is unknown; valid: A B"),
+    "dragModel": ("dragModel       ErgunWenYu;", "dragModel       Stokes;", "dragModel Stokes is unknown; valid:"),
+    "voidageMethod": ("voidageMethod   centre;", "voidageMethod   smooth;", "voidageMethod smooth is unknown; valid: centre divided"),
     "minVoidage": ("minVoidage      0;", "minVoidage      1.5;", "minVoidage 1.5 must be in [0, 1)"),
-    "fluidVelocity": ("minVoidage      0;", "minVoidage      0;\nfluidVelocity   nearest;", "fluidVelocity nearest is unknown"),
-    "grid": ("grid            { type cartesian; }", "grid            { type polar; }", "grid type polar is unknown"),
-    "particles": ("particles       frozen;", "particles       gas;", "particles gas is unknown"),
+    "fluidVelocity": ("minVoidage      0;", "minVoidage      0;\nfluidVelocity   nearest;", "fluidVelocity nearest is unknown; valid: cell interpolated"),
+    "grid": ("grid            { type cartesian; }", "grid            { type polar; }", "grid type polar is unknown; valid: cartesian cylindrical"),
+    "particles": ("particles       frozen;", "particles       gas;", "particles gas is unknown; valid: frozen liggghts"),
     "swirl": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl spin; }",
-              "swirl spin is unknown"),
+              "swirl spin is unknown; valid: none vessel slip"),
     "superficialVelocity": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity -1; axis (0 0 1); }",
                             "superficialVelocity -1 must be > 0"),
     "distributorAxis": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 0); }",
-                        "has zero length"),
+                        "axis (0 0 0) has zero length"),
     "distributorDirection": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; direction (0 0 0); }",
                              "direction (0 0 0) has zero length"),
     "vesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl vessel; }",
-                    "swirl vessel needs the vessel's rate"),
+                    "swirl vessel needs the vessel's rate: give vesselOmega"),
     # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound
     "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
     # not a dictionary entry: mpirun -np 2 without -parallel
     "noParallel": ("minVoidage      0;", "minVoidage      0;", "started on 2 MPI ranks without -parallel"),
-    "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles"),
+    "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles from", "constant/none.dat"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
+NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile"}  # their error names no couplingProperties line
+
+
+def fatal_errors(out):
+    """The text of each FOAM FATAL (IO) ERROR block of the output, up to its 'FOAM exiting/aborting'."""
+    blocks, block = [], None
+    for line in out.splitlines():
+        if "FOAM FATAL" in line:
+            block = [line]
+            blocks.append(block)
+        elif block is not None:
+            block.append(line)
+            if line.startswith("FOAM exiting") or line.startswith("FOAM aborting"):
+                block = None
+    return ["\n".join(b) for b in blocks]
 
 
 def main():
@@ -45,7 +65,11 @@ def main():
     p.add_argument("--entry", required=True, choices=sorted(CASES))
     a = p.parse_args()
     env = dict(os.environ, WM_PROJECT_DIR=a.project_dir)
-    old, new, expected = CASES[a.entry]
+    old, new, *expected = CASES[a.entry]
+    if not expected or not all(e.strip() for e in expected):
+        sys.exit(f"case {a.entry}: an empty expected message would match any error")
+    if a.entry not in NOT_IN_DICTIONARY:
+        expected.append("/constant/couplingProperties")  # the IO error's "file: ... at line N"
     with tempfile.TemporaryDirectory() as work:
         case = os.path.join(work, "case")
         shutil.copytree(a.case, case)
@@ -58,9 +82,9 @@ def main():
         open(props, "w").write(text.replace(old, new))
         subprocess.run([a.blockmesh, "-case", case], env=env, capture_output=True, check=True)
         try:
-            launch = ["mpirun", "--allow-run-as-root", "-np", "2"] if a.entry == "noParallel" else []
-            r = subprocess.run(launch + [os.path.abspath(a.solver), "-case", case], env=env, capture_output=True,
-                               text=True, errors="replace", timeout=120)
+            command = [os.path.abspath(a.solver), "-case", case]
+            r = subprocess.run(mpi_launch.command(command, 2) if a.entry == "noParallel" else command, env=env,
+                               capture_output=True, text=True, errors="replace", timeout=120)
         except subprocess.TimeoutExpired:
             sys.exit("cfdDemFoam hung")
     out = r.stdout + r.stderr
@@ -68,9 +92,12 @@ def main():
         sys.exit(f"bad {a.entry} accepted")
     if r.returncode < 0 or r.returncode >= 128:  # killed by a signal, directly or through a shell/MPI
         sys.exit(f"crashed (status {r.returncode}) instead of a clean error")
-    if expected not in out:
-        sys.exit(f"error does not say '{expected}':\n{out[-1500:]}")
-    print(f"ok: exit {r.returncode}: {expected}")
+    errors = fatal_errors(out)
+    if not errors:
+        sys.exit(f"exit {r.returncode} without a FOAM FATAL error:\n{out[-1500:]}")
+    if not any(all(e in error for e in expected) for error in errors):
+        sys.exit(f"the error does not say {' ... '.join(map(repr, expected))}; it said:\n{errors[0][:1500]}")
+    print(f"ok: exit {r.returncode}: " + errors[0].splitlines()[1 if len(errors[0].splitlines()) > 1 else 0].strip())
 
 
 if __name__ == "__main__":

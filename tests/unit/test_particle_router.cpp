@@ -1,4 +1,5 @@
-// ParticleRouter and voidage across ranks (run under mpirun -np 2 by ctest).
+// ParticleRouter and voidage across ranks (ctest runs them on 1 and 2 ranks with the build's MPI
+// launcher; main, with its --expected-ranks check, is tests/integration/mpi_gtest_main.cpp).
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -79,16 +80,4 @@ TEST(ParticleRouter, voidage_is_conserved_to_round_off_for_any_rank_count)
     MPI_Allreduce(&mine, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     const double expected = 30000 * 4.0 / 3.0 * M_PI * radius * radius * radius;
     EXPECT_NEAR(total, expected, 1e-13 * expected);
-}
-
-int main(int argc, char** argv)
-{
-    MPI_Init(&argc, &argv);
-    ::testing::InitGoogleTest(&argc, argv);
-    if (rank() != 0) ::testing::GTEST_FLAG(output) = "";
-    const int result = RUN_ALL_TESTS();
-    int worst = result, all = 0;
-    MPI_Allreduce(&worst, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    MPI_Finalize();
-    return all;
 }
