@@ -64,6 +64,45 @@ TEST(DragLaws, single_sphere_limit_of_beetstra_is_stokes)
     EXPECT_NEAR(rfb::dragBeetstra(in), 3 * M_PI * 1.8e-5 * 2e-3, 1e-4 * 3 * M_PI * 1.8e-5 * 2e-3);
 }
 
+// Literature points and limits. No tabulated lattice-Boltzmann value of Beetstra et al. (2007)
+// was available to this project, so the Beetstra law is checked at its published limits, not at
+// table values.
+TEST(DragLaws, wen_yu_coefficient_is_schiller_naumann_at_textbook_reynolds_numbers)
+{
+    // C_D = 24/Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933, as listed by Clift, Grace &
+    // Weber 1978, "Bubbles, drops and particles", Table 5.2), worked out by hand at Re = 1, 10,
+    // 100, 1000: 27.6, 4.1511, 1.0917, 0.43829. The paper's eq. 6 is this form up to Re = 1000.
+    const double reynolds[] = {1, 10, 100, 1000}, expected[] = {27.6, 4.151066, 1.091731, 0.4382881};
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NEAR(rfb::wenYuDragCoefficient(reynolds[i]), expected[i], 1e-6 * expected[i]) << "Re " << reynolds[i];
+}
+
+TEST(DragLaws, single_sphere_creeping_flow_limits)
+{
+    // eps = 1, Re -> 0: Stokes' 3 pi mu d for Wen & Yu (C_D -> 24/Re) and Beetstra (F -> 1);
+    // Di Felice's C_D = (0.63 + 4.8/sqrt(Re))^2 tends to 4.8^2/Re = 23.04/Re, i.e. 0.96 Stokes
+    // (Dallavalle's form, quoted by Di Felice 1994, eq. 3).
+    const rfb::DragInput in{1.0, 0.0, 2e-3, 1.205, 1.8e-5};  // zero slip: the laws' Re = 0 branches
+    const double stokes = 3 * M_PI * 1.8e-5 * 2e-3;
+    EXPECT_NEAR(rfb::dragWenYu(in), stokes, 1e-6 * stokes);
+    EXPECT_NEAR(rfb::dragBeetstra(in), stokes, 1e-6 * stokes);
+    EXPECT_NEAR(rfb::dragDiFelice(in), 0.96 * stokes, 1e-3 * stokes);
+}
+
+TEST(DragLaws, beetstra_stokes_regime_is_carman_kozeny_in_a_dense_bed)
+{
+    // Beetstra et al. (2007, AIChE J. 53:489), Re -> 0: F = 10 phi/eps^2 + eps^2 (1 + 1.5 sqrt phi)
+    // with F_d = 3 pi mu d eps |u - V| F; the first term is Carman-Kozeny (constant 180) in their
+    // normalisation, so at phi = 0.6 F / (10 phi/eps^2) = 1.0092 (by hand).
+    const double phi = 0.6, eps = 1 - phi;
+    const rfb::DragInput in{eps, 1e-9, 2e-3, 1.205, 1.8e-5};
+    const double carmanKozeny = 3 * M_PI * 1.8e-5 * 2e-3 * eps * 10 * phi / (eps * eps);
+    EXPECT_NEAR(rfb::dragBeetstra(in) / carmanKozeny, 1.0092241, 1e-6);
+    // Against the paper's Ergun (eq. 13 with eq. 5, viscous term only at this slip): Carman's 180
+    // over Ergun's 150, times eps, because eq. 13 divides by eps where Beetstra's F_d does not.
+    EXPECT_NEAR(rfb::dragBeetstra(in) / rfb::dragErgun(in), 1.2 * eps * 1.0092241, 1e-5);
+}
+
 #include "MinimumFluidization.h"
 
 TEST(MinimumFluidization, wen_yu_for_the_paper_particles)
