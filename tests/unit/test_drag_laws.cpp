@@ -69,9 +69,9 @@ TEST(DragLaws, single_sphere_limit_of_beetstra_is_stokes)
 // table values.
 TEST(DragLaws, wen_yu_coefficient_is_schiller_naumann_at_textbook_reynolds_numbers)
 {
-    // C_D = 24/Re (1 + 0.15 Re^0.687) (Schiller & Naumann 1933, as listed by Clift, Grace &
-    // Weber 1978, "Bubbles, drops and particles", Table 5.2), worked out by hand at Re = 1, 10,
-    // 100, 1000: 27.6, 4.1511, 1.0917, 0.43829. The paper's eq. 6 is this form up to Re = 1000.
+    // C_D = 24/Re (1 + 0.15 Re^0.687), the textbook Schiller & Naumann (1933) correlation,
+    // worked out by hand at Re = 1, 10, 100, 1000: 27.6, 4.1511, 1.0917, 0.43829 (formula values,
+    // not measured drag data). The paper's eq. 6 is this form up to Re = 1000.
     const double reynolds[] = {1, 10, 100, 1000}, expected[] = {27.6, 4.151066, 1.091731, 0.4382881};
     for (int i = 0; i < 4; ++i)
         EXPECT_NEAR(rfb::wenYuDragCoefficient(reynolds[i]), expected[i], 1e-6 * expected[i]) << "Re " << reynolds[i];
@@ -80,8 +80,8 @@ TEST(DragLaws, wen_yu_coefficient_is_schiller_naumann_at_textbook_reynolds_numbe
 TEST(DragLaws, single_sphere_creeping_flow_limits)
 {
     // eps = 1, Re -> 0: Stokes' 3 pi mu d for Wen & Yu (C_D -> 24/Re) and Beetstra (F -> 1);
-    // Di Felice's C_D = (0.63 + 4.8/sqrt(Re))^2 tends to 4.8^2/Re = 23.04/Re, i.e. 0.96 Stokes
-    // (Dallavalle's form, quoted by Di Felice 1994, eq. 3).
+    // Di Felice's (1994) C_D = (0.63 + 4.8/sqrt(Re))^2 (Dallavalle's form) tends to
+    // 4.8^2/Re = 23.04/Re, i.e. 0.96 Stokes.
     const rfb::DragInput in{1.0, 0.0, 2e-3, 1.205, 1.8e-5};  // zero slip: the laws' Re = 0 branches
     const double stokes = 3 * M_PI * 1.8e-5 * 2e-3;
     EXPECT_NEAR(rfb::dragWenYu(in), stokes, 1e-6 * stokes);
