@@ -24,7 +24,7 @@ Usage: Allrun [options]
   --umf-multiple M   superficial gas velocity u0 = M u_mf(1 G) (default 1.8, the paper's)
   --end T            coupled simulated time in s (default: reduced 2.0, full 5.0)
   --np N             MPI ranks for the settle and the coupled run (default 1; the launcher is
-                     $RFB_MPIEXEC, default mpirun)
+                     \$RFB_MPIEXEC, default mpirun)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)

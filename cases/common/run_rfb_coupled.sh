@@ -29,7 +29,7 @@ Usage: Allrun [options]
   --cone-height H    spray cone height in m (default: the packed inner bed radius, measured on the
                      spun-up bed the run starts from)
   --half-angle DEG   spray cone half-angle in degrees (default 30)
-  --np N             MPI ranks (default 1; the launcher is $RFB_MPIEXEC, default mpirun)
+  --np N             MPI ranks (default 1; the launcher is \$RFB_MPIEXEC, default mpirun)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
