@@ -61,6 +61,15 @@ add_test(NAME coupled_lab_and_rotating_frames_agree_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
 set_tests_properties(coupled_lab_and_rotating_frames_agree_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 
+# DEM benchmarks (docs/verification-dem.md): the contact-law and frame benchmark gtests rerun with
+# CSV output and plotted; quick mode (coarser incidence sweep) into the build folder.
+if(TARGET rfbLiggghtsTests)
+  add_test(NAME dem_benchmarks_quick
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/dem_benchmarks.py --quick
+            --tests $<TARGET_FILE:rfbLiggghtsTests>)
+  set_tests_properties(dem_benchmarks_quick PROPERTIES LABELS validation TIMEOUT 600)
+endif()
+
 # The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh),
 # drivers and tools its MPI launcher (tests/tools/mpi_launch.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
