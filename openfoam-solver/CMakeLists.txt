@@ -15,20 +15,28 @@ add_test(NAME openfoam_probe_reads_blockmesh_case_and_matches_library
 set_tests_properties(openfoam_probe_reads_blockmesh_case_and_matches_library PROPERTIES
   LABELS integration)
 
-# Packed bed of frozen particles: pressure gradient against Ergun (2 %), solid volume and
-# exchanged drag conserved to round-off; both models, both voidage methods, 1 and 2 ranks.
-foreach(variant "A;centre;1;cell" "B;divided;1;interpolated" "A;divided;2;interpolated")
+# Packed bed of frozen particles (tests/tools/packed_bed_ergun.py): the pressure gradient inside
+# the bed within 0.2 % of the law (uniform: Ergun; two-layer: Ergun below, Wen & Yu above eps 0.8),
+# the inlet-outlet drop equal to the gas' momentum balance, solid volume and exchanged drag
+# conserved to round-off; both models, both voidage methods, 1 and 2 ranks.
+foreach(variant "A;centre;1;cell;uniform" "B;divided;1;interpolated;uniform" "A;divided;2;interpolated;uniform"
+                "B;centre;1;cell;two-layer" "A;divided;2;interpolated;two-layer")
   list(GET variant 0 model)
   list(GET variant 1 method)
   list(GET variant 2 np)
   list(GET variant 3 fluid)
-  add_test(NAME packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np}
+  list(GET variant 4 bed)
+  if(bed STREQUAL "uniform")
+    set(name packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np})
+  else()
+    set(name packed_bed_across_eps_0_8_matches_ergun_and_wen_yu_model${model}_${method}_${fluid}_np${np})
+  endif()
+  add_test(NAME ${name}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_bed_ergun.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
             --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
-            --model ${model} --voidage-method ${method} --fluid-velocity ${fluid} --np ${np})
-  set_tests_properties(packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np} PROPERTIES
-    LABELS integration PROCESSORS ${np})
+            --model ${model} --voidage-method ${method} --fluid-velocity ${fluid} --np ${np} --bed ${bed})
+  set_tests_properties(${name} PROPERTIES LABELS integration PROCESSORS ${np})
 endforeach()
 
 # The same bed frozen from a LIGGGHTS restart file (frozenCoeffs/restart).
@@ -56,13 +64,18 @@ foreach(scenario settling upflow shares)
   endforeach()
 endforeach()
 
-# The reduced coupled RFB case, short, serial and on two ranks: it must stay bounded.
-foreach(np 1 2)
-  add_test(NAME rfb_reduced_coupled_case_stays_bounded_np${np}
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np ${np} --end 0.015)
-  set_tests_properties(rfb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
-    PROCESSORS ${np} TIMEOUT 900)
-endforeach()
+# The reduced coupled RFB case (tests/tools/coupled_smoke.py): serial, 0.4 s at 10 G, 1.8 u_mf
+# (packed-annulus u_mf, the fast one), past the inflow ramp: the bed drop within 10 % of the
+# fully fluidized value of the bed as it turns, under 1 % of the particles near the filter, and
+# bounded; on two ranks, short: bounded, the ranks used.
+add_test(NAME rfb_reduced_coupled_drop_carries_the_fluidized_bed_np1
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np 1 --end 0.4 --window 0.2)
+set_tests_properties(rfb_reduced_coupled_drop_carries_the_fluidized_bed_np1 PROPERTIES LABELS integration
+  TIMEOUT 900)
+add_test(NAME rfb_reduced_coupled_case_stays_bounded_np2
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np 2 --end 0.015)
+set_tests_properties(rfb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS integration
+  PROCESSORS 2 TIMEOUT 900)
 
 # The same in the lab frame: the gas at rest frame, the STL cylinder turning in LIGGGHTS.
 add_test(NAME rfb_reduced_coupled_lab_frame_stays_bounded_np1
@@ -79,13 +92,16 @@ foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid partic
   set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration PROCESSORS 2)
 endforeach()
 
-# The reduced coupled FB case (cases/fb-paper), short, serial and on two ranks: it must stay bounded.
-foreach(np 1 2)
-  add_test(NAME fb_reduced_coupled_case_stays_bounded_np${np}
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np ${np} --end 0.02 --settle 0.2)
-  set_tests_properties(fb_reduced_coupled_case_stays_bounded_np${np} PROPERTIES LABELS integration
-    PROCESSORS ${np} TIMEOUT 900)
-endforeach()
+# The reduced coupled FB case (cases/fb-paper/smoke_test.py): serial, 1.2 s from a 0.2 s settle,
+# the mean drop over [0.4, 1.2] s within 5 % of the bed's weight, and bounded; on two ranks,
+# short: bounded, the ranks used.
+add_test(NAME fb_reduced_coupled_drop_carries_the_bed_weight_np1
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np 1 --end 1.2 --window 0.4 --settle 0.2)
+set_tests_properties(fb_reduced_coupled_drop_carries_the_bed_weight_np1 PROPERTIES LABELS integration TIMEOUT 900)
+add_test(NAME fb_reduced_coupled_case_stays_bounded_np2
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np 2 --end 0.02 --settle 0.2)
+set_tests_properties(fb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS integration
+  PROCESSORS 2 TIMEOUT 900)
 
 # Gas-side frame terms (Coriolis, centrifugal, transformed inflow): the gas alone in the RFB
 # annulus against the analytic sink + free vortex, and the rotating-frame run against the

@@ -5,9 +5,15 @@
 bounded: no NaN in the solver log, voidage in (0, 1], no particle lost by LIGGGHTS, every
 particle inside the box
 (|x| <= W/2, 0 <= z <= H, to a particle radius), solid volume and drag exchange conserved to
-round-off, pressure drop and coating CSV written, the settled bed height plausible.
+round-off, pressure drop and coating CSV written, the settled bed height plausible; on --np N > 1
+both codes report N ranks.
 
-  smoke_test.py [--np 1] [--end 0.02] [--settle 0.2] [--keep DIR]
+With --window T0 it is also a physics test: the mean bed pressure drop over [T0, end], once the
+bed is fluidized, within --drop-tolerance (5 %) of the bed's weight per distributor area,
+N m g / (W L) (buoyancy, 0.09 %, is not in the model: the gas carries no gravity). Measured on
+the 10.8 s reduced run: 0.970 +- 0.005 over 0.8 s windows (docs/verification-coupling.md).
+
+  smoke_test.py [--np 1] [--end 0.02] [--settle 0.2] [--window T0] [--keep DIR]
 """
 import argparse
 import csv
@@ -20,6 +26,10 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "tools"))
+sys.path.insert(0, os.path.join(HERE, "..", "common"))
+import mpi_launch  # noqa: E402
+import paper_params  # noqa: E402
 
 
 def main():
@@ -27,8 +37,12 @@ def main():
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--end", type=float, default=0.02)
     p.add_argument("--settle", type=float, default=0.2)
+    p.add_argument("--window", type=float, help="physics check on the mean drop over [WINDOW, end] s")
+    p.add_argument("--drop-tolerance", type=float, default=0.05)
     p.add_argument("--keep", help="run in this folder and keep it (default: a temporary one)")
     a = p.parse_args()
+    if a.window is not None and not 0 < a.window < a.end:
+        p.error("--window must lie inside (0, --end)")
     work = a.keep or tempfile.mkdtemp(prefix="fb-smoke-")
     os.makedirs(work, exist_ok=True)
     try:
@@ -86,6 +100,21 @@ def main():
         coat = list(csv.DictReader(open(os.path.join(run, "postProcessing", "coating.csv"))))
         if not coat:
             failures.append("no coating CSV rows")
+        if a.np > 1:
+            mpi_launch.assert_ranks(log, a.np, os.path.join(run, "log.cfdDemFoam"))
+            mpi_launch.assert_ranks(screen, a.np, os.path.join(run, "screen.liggghts"))
+        if a.window is not None:
+            # the bed's weight on the distributor (box width x depth), from the particles themselves
+            props = open(os.path.join(run, "constant", "couplingProperties")).read()
+            depth = float(re.search(r"\bdepth\s+([-+0-9.eE]+)\s*;", props).group(1))
+            params = paper_params.read()
+            weight = sum(params["rho"] * 4 / 3 * math.pi * q["radius"] ** 3 for q in rows) * params["g0"] / (0.12 * depth)
+            late = [float(l.split()[1]) for l in dp if float(l.split()[0]) >= a.window - 1e-9]
+            ratio = sum(late) / len(late) / weight
+            print(f"physics over [{a.window}, {a.end}] s: mean drop {sum(late) / len(late):.1f} Pa, bed weight / area "
+                  f"{weight:.1f} Pa, ratio {ratio:.3f}")
+            if abs(ratio - 1) > a.drop_tolerance:
+                failures.append(f"fluidized bed drop {ratio:.3f} of its weight (off by more than {100 * a.drop_tolerance:g} %)")
         for f in ("summary.txt", "pressure_drop.png", "coating_cv.png", "bubbling.png", "particles.png"):
             if not os.path.exists(os.path.join(run, f)):
                 failures.append("%s missing" % f)

@@ -43,6 +43,7 @@ sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
 from foam_fields import read_field  # noqa: E402
 from logged_run import run  # noqa: E402
+import mpi_launch  # noqa: E402
 
 RHO_GAS, G, RHO_P = 1.205, 9.81, 1373.0
 DRIFT = 0.002  # m/s, upflow: the inflow is set for this rise (a cell of 10 mm in 5 s)
@@ -167,21 +168,17 @@ def main():
                 f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
                         f"numberOfSubdomains {a.np};\nmethod simple;\ncoeffs {{ n (1 1 {a.np}); }}\n")
             run(["/usr/bin/decomposePar", "-case", case], env, os.path.join(case, "log.decomposePar"))
-            launcher = os.environ.get("RFB_MPIEXEC", "mpirun")
-            command = [launcher, "--allow-run-as-root", "-np", str(a.np), solver, "-case", case, "-parallel"]
+            command = mpi_launch.command([solver, "-case", case, "-parallel"], a.np)
         else:
             command = [solver, "-case", case]
         log = run(command, env, os.path.join(case, "log.cfdDemFoam"), timeout=600)
         if a.np > 1:
             run(["/usr/bin/reconstructPar", "-case", case, "-latestTime"], env,
                 os.path.join(case, "log.reconstructPar"))
-            procs = re.search(r"^nProcs\s*:\s*(\d+)", log, re.M)
-            grid = re.search(r"(\d+) by (\d+) by (\d+) MPI processor grid",
-                             open(os.path.join(case, "screen.liggghts"), errors="replace").read())
-            if not procs or int(procs.group(1)) != a.np:
-                failures.append(f"OpenFOAM ran on {procs.group(1) if procs else '?'} ranks, asked {a.np}")
-            if not grid or math.prod(int(v) for v in grid.groups()) != a.np:
-                failures.append(f"LIGGGHTS ran on {grid.groups() if grid else '?'} ranks, asked {a.np}")
+        # both codes on the ranks asked for (OpenFOAM's header, LIGGGHTS' processor grid)
+        mpi_launch.assert_ranks(log, a.np, os.path.join(case, "log.cfdDemFoam"))
+        screen = os.path.join(case, "screen.liggghts")
+        mpi_launch.assert_ranks(open(screen, errors="replace").read(), a.np, screen)
 
         # LIGGGHTS' side: the final dump (per particle) and the final thermo line (global)
         dump = open(os.path.join(case, "particles_final.txt")).read().splitlines()

@@ -3,7 +3,16 @@
 for --end seconds on --np ranks. It must finish and stay bounded: no NaN anywhere in the log,
 voidage in (0, 1], no particle lost by LIGGGHTS, every particle inside the vessel
 (filter radius - d/2 <= r <= R + d/2), solid volume and drag exchange conserved to round-off,
-the gas entering through the distributor equal to u0 A (the bed lies on it: face voidage < 1)."""
+the gas entering through the distributor equal to u0 A (the bed lies on it: face voidage < 1).
+
+With --window T0 it is also a physics test, on the mean over [T0, end] (past the inflow ramp):
+  - the bed pressure drop within --drop-tolerance (10 %) of the fully fluidized value of the bed
+    as it turns: sum_j m_j (omega + v_theta,j / r_j)^2 / (2 pi L) (the radial balance
+    dP/dr = n m Omega^2 r of a fluidized bed, integrated over the annulus; Omega the particle's
+    own rate: the slice's bed turns faster than the vessel, docs/verification-coupling.md), from
+    the particle dumps in the window;
+  - under 1 % of the particles within 5 mm of the bag filter in every dump of the window.
+On --np N > 1 both codes must report N ranks."""
 import argparse
 import math
 import os
@@ -11,6 +20,9 @@ import re
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpi_launch  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -24,13 +36,17 @@ def run(command, log):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__)
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--np", type=int, default=1)
     p.add_argument("--end", type=float, default=0.01)
     p.add_argument("--spinup", type=float, default=0.1)
     p.add_argument("--frame", choices=["rotating", "lab"], default="rotating",
                    help="lab: turning STL cylinder in LIGGGHTS and the gas at rest frame")
+    p.add_argument("--window", type=float, help="physics checks on the mean over [WINDOW, end] s")
+    p.add_argument("--drop-tolerance", type=float, default=0.10)
     a = p.parse_args()
+    if a.window is not None and not 0 < a.window < a.end:
+        p.error("--window must lie inside (0, --end)")
     with tempfile.TemporaryDirectory() as work:
         dem = os.path.join(work, "dem")
         run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", str(a.spinup), "--coat", "0",
@@ -74,10 +90,79 @@ def main():
             failures.append("no particle dump to check")
         elif (min(radii) < 0.02 - 0.001 - 1e-4 or max(radii) > 0.06 + 0.001 + 1e-4):
             failures.append(f"particles outside the vessel: r from {min(radii)} to {max(radii)}")
+        if a.np > 1:
+            mpi_launch.assert_ranks(log, a.np, os.path.join(cfd, "log.cfdDemFoam"))
+            mpi_launch.assert_ranks(screen, a.np, os.path.join(cfd, "screen.liggghts"))
+        if a.window is not None:
+            failures += physics(cfd, dumpDir, dumps, a)
         print(progress[-1])
         if failures:
             sys.exit("\n".join(sorted(set(failures))))
         print(f"bounded: {a.frame} frame, np {a.np}, {len(progress)} progress lines, {len(radii)} particle rows checked")
+
+
+def physics(cfd, dump_dir, dumps, a):
+    """The drop against the fully fluidized value of the turning bed, and the filter kept clear."""
+    failures = []
+    props = open(os.path.join(cfd, "constant", "couplingProperties")).read()
+    omega = float(re.search(r"frame\s*\{\s*omega\s*\(\s*\S+\s+(\S+)\s+\S+\s*\)", props).group(1)) \
+        if a.frame == "rotating" else float(re.search(r"vesselOmega\s+([-+0-9.eE]+)\s*;", props).group(1))
+    depth = float(re.search(r"\bdepth\s+([-+0-9.eE]+)\s*;", props).group(1))
+    filter_radius = float(re.search(r"filterRadius\s+([-+0-9.eE]+)\s*;", props).group(1))
+    sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
+    from paper_params import read  # noqa: E402
+    rho_p = read()["rho"]
+    rows = [l.split() for l in open(os.path.join(cfd, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
+    drops = [float(r[1]) for r in rows if float(r[0]) >= a.window - 1e-9]
+    mean_drop = sum(drops) / len(drops)
+    full, near, count, swirl = [], [], 0, []
+    for name in dumps:
+        lines = open(os.path.join(dump_dir, name)).read().splitlines()
+        k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+        names = lines[k].split()[2:]
+        t = coupled_time(lines, cfd)
+        if t is None or t < a.window - 1e-9:
+            continue
+        total, inside, n, rel = 0.0, 0, 0, 0.0
+        for l in lines[k + 1:]:
+            q = dict(zip(names, map(float, l.split())))
+            r = math.hypot(q["x"], q["z"])
+            mass = rho_p * 4 / 3 * math.pi * q["radius"] ** 3
+            # rate about +y of the particle: omega (frame) + its own v_theta / r; in the lab frame
+            # the dump holds lab velocities, so v_theta / r is already the whole rate
+            v_theta = (q["vx"] * q["z"] - q["vz"] * q["x"]) / r
+            rate = (omega if a.frame == "rotating" else 0.0) + v_theta / r
+            total += mass * rate ** 2 / (2 * math.pi * depth)
+            inside += r < filter_radius + 0.005
+            rel += v_theta - (0.0 if a.frame == "rotating" else omega * r)
+            n += 1
+        full.append(total)
+        near.append(inside / n)
+        swirl.append(rel / n)
+        count += 1
+    if not count:
+        return [f"no particle dump in the window [{a.window}, {a.end}] s"]
+    full_mean = sum(full) / len(full)
+    ratio = mean_drop / full_mean
+    print(f"physics over [{a.window}, {a.end}] s: drop {mean_drop:.1f} Pa, fully fluidized (the bed as it turns: "
+          f"{count} dumps, mean v_theta relative to the vessel {sum(swirl) / len(swirl):+.3f} m/s) {full_mean:.1f} Pa, "
+          f"ratio {ratio:.3f}; within 5 mm of the filter: at most {100 * max(near):.2f} % of the particles")
+    if abs(ratio - 1) > a.drop_tolerance:
+        failures.append(f"bed pressure drop {mean_drop:.1f} Pa off the fully fluidized {full_mean:.1f} Pa by "
+                        f"{100 * abs(ratio - 1):.1f} % (> {100 * a.drop_tolerance:g} %)")
+    if max(near) >= 0.01:
+        failures.append(f"{100 * max(near):.2f} % of the particles within 5 mm of the filter (>= 1 %)")
+    return failures
+
+
+def coupled_time(lines, cfd):
+    """Time of a dump on the coupled run's clock (s): its DEM step times the DEM time step, minus
+    the clock origin (the spin-up's end) of couplingProperties."""
+    props = open(os.path.join(cfd, "constant", "couplingProperties")).read()
+    dt = float(re.search(r"demTimeStep\s+([-+0-9.eE]+)\s*;", props).group(1))
+    origin = float(re.search(r"clockOrigin\s+([-+0-9.eE]+)\s*;", props).group(1))
+    step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
+    return step * dt - origin
 
 
 if __name__ == "__main__":
