@@ -2,7 +2,8 @@
 """The coupled case drivers (cases/rfb-reduced/Allrun, cases/fb-paper/Allrun) refuse each bad
 option value with exit status 2 and an error line "Allrun: error: <message>" naming the option,
 before they run or write anything (the run folder given stays absent). A case whose message is
-empty or does not name its option is refused: it would pass on any error."""
+empty or does not name its option is refused: it would pass on any error. Each driver's --help
+(cases/rfb-dem/Allrun's too) must exit 0 with its usage, also with RFB_MPIEXEC unset (set -u)."""
 import os
 import subprocess
 import sys
@@ -11,6 +12,7 @@ import tempfile
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RFB = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
 FB = os.path.join(ROOT, "cases", "fb-paper", "Allrun")
+DEM = os.path.join(ROOT, "cases", "rfb-dem", "Allrun")
 CASES = [
     (RFB, ["--swirl", "spin"], "--swirl must be none, vessel or slip, got 'spin'"),
     (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab or frame, got 'wall'"),
@@ -30,6 +32,14 @@ CASES = [
 
 def main():
     failures = []
+    bare = {k: v for k, v in os.environ.items() if k not in ("RFB_MPIEXEC", "RFB_BIN")}
+    for driver in (RFB, FB, DEM):
+        name = f"{os.path.basename(os.path.dirname(driver))} --help"
+        r = subprocess.run([driver, "--help"], capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL, env=bare)
+        if r.returncode != 0 or "Usage:" not in r.stdout:
+            failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 0 and a usage text")
+        else:
+            print(f"ok: {name}")
     with tempfile.TemporaryDirectory() as work:
         for k, (driver, options, message, *env) in enumerate(CASES):
             name = f"{os.path.basename(os.path.dirname(driver))} {' '.join(options)}"
@@ -48,7 +58,7 @@ def main():
                 print(f"ok: {name}: {message}")
     if failures:
         sys.exit("\n".join(failures))
-    print(f"{len(CASES)} passed, 0 failed")
+    print(f"{len(CASES) + 3} passed, 0 failed")
 
 
 if __name__ == "__main__":
