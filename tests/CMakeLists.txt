@@ -57,9 +57,10 @@ foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_veloci
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
-add_test(NAME coupled_lab_and_rotating_frames_agree_quick
+# (the pipeline only: the quick runs are too short to assert the frames agree; the full run asserts)
+add_test(NAME coupled_frame_equivalence_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
-set_tests_properties(coupled_lab_and_rotating_frames_agree_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
+set_tests_properties(coupled_frame_equivalence_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 
 # DEM benchmarks (docs/verification-dem.md): the contact-law and frame benchmark gtests rerun with
 # CSV output and plotted; quick mode (coarser incidence sweep) into the build folder.

@@ -21,6 +21,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
 import circulation  # noqa: E402
+from bed_load import turning_bed  # noqa: E402
+from paper_params import read as paper_parameters  # noqa: E402
 from foam_fields import read_field  # noqa: E402
 from postprocess import read_dump  # noqa: E402
 
@@ -42,6 +44,36 @@ def read_case(run):
     if missing:
         sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
     return keys
+
+
+def frame_rate(run):
+    """The frame's rate about the axis (0: lab frame), from couplingProperties' frame entry."""
+    m = re.search(r"^frame\s*\{\s*omega\s*\(\s*\S+\s+(\S+)\s+\S+\s*\)",
+                  open(os.path.join(run, "constant", "couplingProperties")).read(), re.M)
+    return float(m.group(1)) if m else 0.0
+
+
+def turning_load(run, case, omega, since):
+    """Mean of cases/common/bed_load.turning_bed over the particle dumps from `since` (s of the
+    coupled run) on: the fully fluidized drop of the bed as it turns, and its slip."""
+    folder = os.path.join(run, "VTK-particles")
+    if not os.path.isdir(folder):
+        return None
+    rho_p = paper_parameters()["rho"]
+    loads = []
+    for f in os.listdir(folder):
+        if not (f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
+            continue
+        step = int(f.split("_")[1].split(".")[0])
+        if step * case["demTimeStep"] - case["clockOrigin"] < since - 1e-9:
+            continue
+        d = read_dump(os.path.join(folder, f))
+        rows = [dict(x=x, z=z, vx=vx, vz=vz, radius=r)
+                for x, z, vx, vz, r in zip(d["x"], d["z"], d["vx"], d["vz"], d["radius"])]
+        loads.append(turning_bed(rows, frame_rate(run), omega, case["depth"], rho_p, case["filterRadius"]))
+    if not loads:
+        return None
+    return {k: sum(x[k] for x in loads) / len(loads) for k in loads[0]}
 
 
 def bed_radius(run, case, lines):
@@ -186,6 +218,12 @@ def main():
              f"pressure drop, mean over the second half: {mean_late:.1f} Pa; fully fluidized {full:.1f} Pa "
              f"(ratio {mean_late / full:.3f})"] + lines
     case = read_case(a.run)
+    load = turning_load(a.run, case, a.omega, 0.5 * t[-1])
+    if load:
+        # the reference for the drop: what the bed as it turns needs (bed_load.py)
+        lines.insert(2, f"fully fluidized as the bed turns (dumps of the second half): {load['full']:.1f} Pa "
+                        f"(drop ratio {mean_late / load['full']:.3f}); the bed runs {load['slip']:+.3f} m/s ahead of "
+                        f"the vessel (at the vessel's rate its load is {load['at_vessel_rate']:.1f} Pa)")
     bed_radius(a.run, case, lines)
     bubbling(a.run, case, lines)
     summary = os.path.join(a.run, "summary.txt")

@@ -21,10 +21,12 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mpi_launch  # noqa: E402
-
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
+import mpi_launch  # noqa: E402
+import paper_params  # noqa: E402
+from bed_load import turning_bed  # noqa: E402
 
 
 def run(command, log):
@@ -105,17 +107,16 @@ def physics(cfd, dump_dir, dumps, a):
     """The drop against the fully fluidized value of the turning bed, and the filter kept clear."""
     failures = []
     props = open(os.path.join(cfd, "constant", "couplingProperties")).read()
+    # the vessel's rate: the frame's in the rotating frame, liggghtsCoeffs/variables' in the lab
     omega = float(re.search(r"frame\s*\{\s*omega\s*\(\s*\S+\s+(\S+)\s+\S+\s*\)", props).group(1)) \
         if a.frame == "rotating" else float(re.search(r"vesselOmega\s+([-+0-9.eE]+)\s*;", props).group(1))
     depth = float(re.search(r"\bdepth\s+([-+0-9.eE]+)\s*;", props).group(1))
     filter_radius = float(re.search(r"filterRadius\s+([-+0-9.eE]+)\s*;", props).group(1))
-    sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-    from paper_params import read  # noqa: E402
-    rho_p = read()["rho"]
+    rho_p = paper_params.read()["rho"]
     rows = [l.split() for l in open(os.path.join(cfd, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
     drops = [float(r[1]) for r in rows if float(r[0]) >= a.window - 1e-9]
     mean_drop = sum(drops) / len(drops)
-    full, near, count, swirl = [], [], 0, []
+    full, near, swirl, still = [], [], [], []
     for name in dumps:
         lines = open(os.path.join(dump_dir, name)).read().splitlines()
         k = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
@@ -123,30 +124,21 @@ def physics(cfd, dump_dir, dumps, a):
         t = coupled_time(lines, cfd)
         if t is None or t < a.window - 1e-9:
             continue
-        total, inside, n, rel = 0.0, 0, 0, 0.0
-        for l in lines[k + 1:]:
-            q = dict(zip(names, map(float, l.split())))
-            r = math.hypot(q["x"], q["z"])
-            mass = rho_p * 4 / 3 * math.pi * q["radius"] ** 3
-            # rate about +y of the particle: omega (frame) + its own v_theta / r; in the lab frame
-            # the dump holds lab velocities, so v_theta / r is already the whole rate
-            v_theta = (q["vx"] * q["z"] - q["vz"] * q["x"]) / r
-            rate = (omega if a.frame == "rotating" else 0.0) + v_theta / r
-            total += mass * rate ** 2 / (2 * math.pi * depth)
-            inside += r < filter_radius + 0.005
-            rel += v_theta - (0.0 if a.frame == "rotating" else omega * r)
-            n += 1
-        full.append(total)
-        near.append(inside / n)
-        swirl.append(rel / n)
-        count += 1
+        rows = [dict(zip(names, map(float, l.split()))) for l in lines[k + 1:] if l.strip()]
+        load = turning_bed(rows, omega if a.frame == "rotating" else 0.0, omega, depth, rho_p, filter_radius)
+        full.append(load["full"])
+        near.append(load["near_filter"])
+        swirl.append(load["slip"])
+        still.append(load["at_vessel_rate"])
+    count = len(full)
     if not count:
         return [f"no particle dump in the window [{a.window}, {a.end}] s"]
     full_mean = sum(full) / len(full)
     ratio = mean_drop / full_mean
     print(f"physics over [{a.window}, {a.end}] s: drop {mean_drop:.1f} Pa, fully fluidized (the bed as it turns: "
           f"{count} dumps, mean v_theta relative to the vessel {sum(swirl) / len(swirl):+.3f} m/s) {full_mean:.1f} Pa, "
-          f"ratio {ratio:.3f}; within 5 mm of the filter: at most {100 * max(near):.2f} % of the particles")
+          f"ratio {ratio:.3f} (at the vessel's rate {sum(still) / len(still):.1f} Pa, ratio "
+          f"{mean_drop * len(still) / sum(still):.3f}); within 5 mm of the filter: at most {100 * max(near):.2f} % of the particles")
     if abs(ratio - 1) > a.drop_tolerance:
         failures.append(f"bed pressure drop {mean_drop:.1f} Pa off the fully fluidized {full_mean:.1f} Pa by "
                         f"{100 * abs(ratio - 1):.1f} % (> {100 * a.drop_tolerance:g} %)")
