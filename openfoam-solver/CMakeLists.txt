@@ -77,10 +77,12 @@ add_test(NAME rfb_reduced_coupled_case_stays_bounded_np2
 set_tests_properties(rfb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS integration
   PROCESSORS 2 TIMEOUT 900)
 
-# The same in the lab frame: the gas at rest frame, the STL cylinder turning in LIGGGHTS.
-add_test(NAME rfb_reduced_coupled_lab_frame_stays_bounded_np1
-  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np 1 --end 0.015 --frame lab)
-set_tests_properties(rfb_reduced_coupled_lab_frame_stays_bounded_np1 PROPERTIES LABELS integration TIMEOUT 900)
+# The same physics in the lab frame: the gas at rest frame, the STL cylinder turning in LIGGGHTS
+# (measured 1.002 of the load as the bed turns, against 0.995 in the rotating frame).
+add_test(NAME rfb_reduced_coupled_lab_frame_drop_carries_the_fluidized_bed_np1
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_smoke.py --np 1 --end 0.4 --window 0.2 --frame lab)
+set_tests_properties(rfb_reduced_coupled_lab_frame_drop_carries_the_fluidized_bed_np1 PROPERTIES LABELS integration
+  TIMEOUT 900)
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
 foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)

@@ -3,7 +3,7 @@
 # executables: $RFB_BIN when set, as ctest sets it to its own build's bin/, else build/bin), PYTHON (Debian's, which has numpy and matplotlib; override with PYTHON=...),
 # MPIEXEC (the MPI launcher: $RFB_MPIEXEC when set, as ctest sets it to the build's, else mpirun),
 # WM_PROJECT_DIR for Debian's OpenFOAM tools, the option checks every driver uses, and the
-# run helpers (mpi_launch, run_logged, check_ranks).
+# run helpers (mpi_launch, run_logged, check_ranks, run_cfd_dem_foam).
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 BIN="${RFB_BIN:-$ROOT/build/bin}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
@@ -49,6 +49,24 @@ run_logged() {  # run_logged [--all] NAME LOG COMMAND...: runs COMMAND, its outp
         exit "${statuses[0]}"
     fi
     [[ "${statuses[1]}" == 0 ]] || die "could not write $log (tee exit status ${statuses[1]})"
+}
+
+run_cfd_dem_foam() {  # run_cfd_dem_foam DIR N: cfdDemFoam on the case DIR, serial or on N ranks
+    # (decomposed before, reconstructed after; the launcher of mpi_launch N, in the array launch),
+    # its log DIR/log.cfdDemFoam; stops on a failure, a run without End, or other rank counts
+    local runDir="$1" np="$2"
+    if [[ "$np" -gt 1 ]]; then
+        decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
+        run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
+    else
+        run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
+    fi
+    grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam exited 0 but did not finish (no End): see $runDir/log.cfdDemFoam"
+    check_ranks "$runDir/log.cfdDemFoam" "$np"
+    if [[ -f "$runDir/screen.liggghts" ]]; then check_ranks "$runDir/screen.liggghts" "$np"; fi
+    if [[ "$np" -gt 1 ]]; then
+        reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed: see $runDir/log.reconstructPar"
+    fi
 }
 
 check_ranks() {  # check_ranks LOG N: dies unless LOG says that its run used N MPI ranks

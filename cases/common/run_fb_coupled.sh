@@ -244,18 +244,7 @@ blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh faile
 echo "Allrun: $variant FB, $N particles, 1 G, u0 = $u0 m/s = $multiple u_mf (u_mf $umf m/s), model $model," \
      "viscous $viscous, voidage $voidage, fluid velocity $fluidVelocity, ramp $ramp s, $end s, np $np -> $runDir"
 start=$(date +%s.%N)
-if [[ "$np" -gt 1 ]]; then
-    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
-    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
-else
-    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
-fi
-grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam exited 0 but did not finish (no End): see $runDir/log.cfdDemFoam"
-check_ranks "$runDir/log.cfdDemFoam" "$np"
-if [[ -f "$runDir/screen.liggghts" ]]; then check_ranks "$runDir/screen.liggghts" "$np"; fi
-if [[ "$np" -gt 1 ]]; then
-    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed: see $runDir/log.reconstructPar"
-fi
+run_cfd_dem_foam "$runDir" "$np"
 wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
 echo "wall_coupled_s=$wall" >> "$runDir/run_info.txt"
 echo "Allrun: cfdDemFoam took $wall s"

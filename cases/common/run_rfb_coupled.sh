@@ -197,18 +197,7 @@ echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 
      "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
 echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, spray on at t = $coatStart s"
 start=$(date +%s)
-if [[ "$np" -gt 1 ]]; then
-    decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
-    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
-else
-    run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
-fi
-grep -q "^End" "$runDir/log.cfdDemFoam" || die "cfdDemFoam exited 0 but did not finish (no End): see $runDir/log.cfdDemFoam"
-check_ranks "$runDir/log.cfdDemFoam" "$np"
-if [[ -f "$runDir/screen.liggghts" ]]; then check_ranks "$runDir/screen.liggghts" "$np"; fi
-if [[ "$np" -gt 1 ]]; then
-    reconstructPar -case "$runDir" > "$runDir/log.reconstructPar" 2>&1 || die "reconstructPar failed: see $runDir/log.reconstructPar"
-fi
+run_cfd_dem_foam "$runDir" "$np"
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
 postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeCellCentres" 2>&1 || echo "Allrun: warning: writeCellCentres failed (see log)"
