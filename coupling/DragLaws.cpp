@@ -74,7 +74,11 @@ double dragBeetstra(const DragInput& in)
              (1.0 / eps + 3.0 * eps * phi + 8.4 * std::pow(reynolds, -0.343)) /
              (1.0 + std::pow(10.0, 3.0 * phi) * std::pow(reynolds, -0.5 * (1.0 + 4.0 * phi)));
     }
-    return 3.0 * M_PI * in.viscosity * in.diameter * eps * f;
+    // Beetstra's drag is F_d = 3 pi mu d eps (u - V) F, the force that leaves eps grad p in the
+    // gas (model A's). The laws here give the whole fluid force (model B's; MomentumExchange
+    // multiplies by eps for model A), F_d / eps: a packed bed then gets Carman-Kozeny's drop,
+    // 180 mu U phi^2 / (eps^3 d^2) at Re -> 0, in both models (docs/verification-coupling.md).
+    return 3.0 * M_PI * in.viscosity * in.diameter * f;
 }
 
 }  // namespace rfb

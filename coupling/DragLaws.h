@@ -35,7 +35,8 @@ double dragErgunWenYu(const DragInput& in);
 // Di Felice (1994): F = 1/2 C_D rho_f pi d^2/4 eps^2 |u - V| (u - V) eps^-chi,
 // C_D = (0.63 + 4.8 / sqrt(Re))^2, chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2 / 2).
 double dragDiFelice(const DragInput& in);
-// Beetstra, van der Hoef & Kuipers (2007): F = 3 pi mu d eps (u - V) F(phi, Re), phi = 1 - eps.
+// Beetstra, van der Hoef & Kuipers (2007): their drag F_d = 3 pi mu d eps (u - V) F(phi, Re),
+// phi = 1 - eps, is model A's (eps grad p in the gas); the whole fluid force is F_d / eps.
 double dragBeetstra(const DragInput& in);
 
 }  // namespace rfb

@@ -18,15 +18,21 @@ set_tests_properties(openfoam_probe_reads_blockmesh_case_and_matches_library PRO
 # Packed bed of frozen particles (tests/tools/packed_bed_ergun.py): the pressure gradient inside
 # the bed within 0.2 % of the law (uniform: Ergun; two-layer: Ergun below, Wen & Yu above eps 0.8),
 # the inlet-outlet drop equal to the gas' momentum balance, solid volume and exchanged drag
-# conserved to round-off; both models, both voidage methods, 1 and 2 ranks.
-foreach(variant "A;centre;1;cell;uniform" "B;divided;1;interpolated;uniform" "A;divided;2;interpolated;uniform"
-                "B;centre;1;cell;two-layer" "A;divided;2;interpolated;two-layer")
+# conserved to round-off; both models, both voidage methods, 1 and 2 ranks; Beetstra's law
+# against its own formula (its drag is model A's: the law must give F_d / eps).
+foreach(variant "A;centre;1;cell;uniform;ErgunWenYu" "B;divided;1;interpolated;uniform;ErgunWenYu"
+                "A;divided;2;interpolated;uniform;ErgunWenYu" "B;centre;1;cell;two-layer;ErgunWenYu"
+                "A;divided;2;interpolated;two-layer;ErgunWenYu" "A;centre;1;cell;uniform;Beetstra"
+                "B;centre;1;cell;uniform;Beetstra")
   list(GET variant 0 model)
   list(GET variant 1 method)
   list(GET variant 2 np)
   list(GET variant 3 fluid)
   list(GET variant 4 bed)
-  if(bed STREQUAL "uniform")
+  list(GET variant 5 drag)
+  if(drag STREQUAL "Beetstra")
+    set(name packed_bed_pressure_drop_matches_beetstra_model${model}_${method}_${fluid}_np${np})
+  elseif(bed STREQUAL "uniform")
     set(name packed_bed_pressure_drop_matches_ergun_model${model}_${method}_${fluid}_np${np})
   else()
     set(name packed_bed_across_eps_0_8_matches_ergun_and_wen_yu_model${model}_${method}_${fluid}_np${np})
@@ -35,7 +41,8 @@ foreach(variant "A;centre;1;cell;uniform" "B;divided;1;interpolated;uniform" "A;
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_bed_ergun.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
             --case ${PROJECT_SOURCE_DIR}/tests/cases/packed_bed --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
-            --model ${model} --voidage-method ${method} --fluid-velocity ${fluid} --np ${np} --bed ${bed})
+            --model ${model} --voidage-method ${method} --fluid-velocity ${fluid} --np ${np} --bed ${bed}
+            --drag ${drag})
   set_tests_properties(${name} PROPERTIES LABELS integration PROCESSORS ${np})
 endforeach()
 

@@ -59,8 +59,22 @@ def wen_yu_gradient(eps):
     return (1 - eps) / VP * force
 
 
-def law_gradient(eps):
-    """The paper's switch (eqs. 5, 6): Ergun up to eps = 0.8, Wen & Yu above."""
+def beetstra_gradient(eps):
+    """Beetstra, van der Hoef & Kuipers (2007): their drag F_d = 3 pi mu d eps u F(phi, Re)
+    leaves eps grad P to the gas, so a bed at rest has dP/L = n F_d / eps, n = phi / V_p, at the
+    interstitial u = U0 / eps, Re = rho eps d u / mu."""
+    phi, u = 1 - eps, U0 / eps
+    re = RHO * eps * D * u / MU
+    f = (10 * phi / eps ** 2 + eps ** 2 * (1 + 1.5 * phi ** 0.5)
+         + 0.413 * re / (24 * eps ** 2) * (1 / eps + 3 * eps * phi + 8.4 * re ** -0.343)
+         / (1 + 10 ** (3 * phi) * re ** (-0.5 * (1 + 4 * phi))))
+    return phi / VP * 3 * math.pi * MU * D * eps * u * f / eps
+
+
+def law_gradient(eps, drag="ErgunWenYu"):
+    """The paper's switch (eqs. 5, 6): Ergun up to eps = 0.8, Wen & Yu above; or Beetstra's."""
+    if drag == "Beetstra":
+        return beetstra_gradient(eps)
     return ergun_gradient(eps) if eps <= 0.8 else wen_yu_gradient(eps)
 
 
@@ -89,6 +103,8 @@ def main():
     parser.add_argument("--np", type=int, default=1)
     parser.add_argument("--fluid-velocity", choices=("cell", "interpolated"), default="cell")
     parser.add_argument("--bed", choices=("uniform", "two-layer"), default="uniform")
+    parser.add_argument("--drag", choices=("ErgunWenYu", "Beetstra"), default="ErgunWenYu",
+                        help="couplingProperties' dragModel and the law the test writes out")
     parser.add_argument("--restart-from", default=None, metavar="LIGGGHTS",
                         help="freeze the particles of a LIGGGHTS restart file written by this binary "
                              "(frozenCoeffs/restart) instead of reading the particle file (uniform bed)")
@@ -105,10 +121,11 @@ def main():
         shutil.copytree(args.case, case)
         props = os.path.join(case, "constant", "couplingProperties")
         text = open(props).read()
-        for old in ("model           A;", "voidageMethod   centre;"):
+        for old in ("model           A;", "voidageMethod   centre;", "dragModel       ErgunWenYu;"):
             if old not in text:
                 sys.exit(f"{props}: '{old}' not found (the test case changed?)")
         text = text.replace("model           A;", f"model           {args.model};")
+        text = text.replace("dragModel       ErgunWenYu;", f"dragModel       {args.drag};")
         text = text.replace("voidageMethod   centre;", f"voidageMethod   {args.voidage_method};\n"
                                                        f"fluidVelocity   {args.fluid_velocity};")
         if args.restart_from:
@@ -162,7 +179,7 @@ def main():
         failures = []
         print(progress[-1] if progress else "(no progress line)")
         print(f"model {args.model}, voidage {args.voidage_method}, fluid velocity {args.fluid_velocity}, "
-              f"np {args.np}, bed {args.bed}:")
+              f"np {args.np}, bed {args.bed}, drag {args.drag}:")
 
         # the gradient inside each part of the bed, two layers away from its voidage jumps
         # (the cell velocity next to a voidage jump is off U0/eps, by 20 % at a 0.73 | 0.87 jump;
@@ -171,9 +188,9 @@ def main():
         for k1, k2 in parts:
             eps = eps_layers[k1]
             gradient = RHO * (fields["p"][k1] - fields["p"][k2]) / ((k2 - k1) * CELL)
-            law = law_gradient(eps)
+            law = law_gradient(eps, args.drag)
             error = abs(gradient - law) / law
-            branch = "Ergun" if eps <= 0.8 else "Wen & Yu"
+            branch = "Beetstra" if args.drag == "Beetstra" else "Ergun" if eps <= 0.8 else "Wen & Yu"
             print(f"  layers {k1}-{k2} (z {(k1 + 0.5) * CELL * 1e3:.1f}-{(k2 + 0.5) * CELL * 1e3:.1f} mm), eps "
                   f"{eps:.4f}: dP/L {gradient:.6g} Pa/m, {branch} {law:.6g} Pa/m, error {100 * error:.3f} %")
             if error > GRADIENT_TOL:
@@ -193,7 +210,7 @@ def main():
             drag -= sum((1 - eps_layers[k]) * volume * RHO * (p[k + 1] - p[k - 1]) / (2 * CELL)
                         for k in range(1, layers - 1))
         momentum = RHO * U0 * AREA * (U0 - uz[-1])
-        law_total = sum(law_gradient(e) * CELL for e in eps_layers if e < 1)
+        law_total = sum(law_gradient(e, args.drag) * CELL for e in eps_layers if e < 1)
         balance = abs(dp * AREA - (drag + momentum)) / (drag + momentum)
         whole = abs(dp - law_total) / law_total
         print(f"  column: inlet-outlet {dp:.6g} Pa; drag on the particles / A {drag / AREA:.6g} Pa + momentum in - "

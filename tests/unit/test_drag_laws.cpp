@@ -11,11 +11,12 @@ struct Case {
     double voidage, slip, reynolds, ergun, wenYu, diFelice, beetstra;
 };
 // eps, |u - V| (m/s), Re, K (kg/s) for Ergun (eq. 13 with 5), Wen-Yu (eq. 14), Di Felice, Beetstra
+// (the whole fluid force: Beetstra's F_d / eps)
 const Case cases[] = {
-    {0.45, 0.5, 30.125, 1.2586732789e-05, 1.59945657596e-05, 4.95517527327e-06, 6.04064620961e-06},
-    {0.7, 2.0, 187.4444444, 1.43498121582e-05, 8.06314268922e-06, 5.62029687261e-06, 6.93390147668e-06},
-    {0.9, 1.0, 120.5, 5.25634993059e-06, 2.50897563734e-06, 2.43398697813e-06, 2.9375194917e-06},
-    {0.99, 5.0, 662.75, 2.23346851455e-05, 4.93195081667e-06, 6.39989760034e-06, 7.74564770401e-06},
+    {0.45, 0.5, 30.125, 1.2586732789e-05, 1.59945657596e-05, 4.95517527327e-06, 1.34236582436e-05},
+    {0.7, 2.0, 187.4444444, 1.43498121582e-05, 8.06314268922e-06, 5.62029687261e-06, 9.90557353811e-06},
+    {0.9, 1.0, 120.5, 5.25634993059e-06, 2.50897563734e-06, 2.43398697813e-06, 3.26391054633e-06},
+    {0.99, 5.0, 662.75, 2.23346851455e-05, 4.93195081667e-06, 6.39989760034e-06, 7.82388656971e-06},
 };
 rfb::DragInput input(const Case& c) { return {c.voidage, c.slip, 2e-3, 1.205, 1.8e-5}; }
 }  // namespace
@@ -92,15 +93,19 @@ TEST(DragLaws, single_sphere_creeping_flow_limits)
 TEST(DragLaws, beetstra_stokes_regime_is_carman_kozeny_in_a_dense_bed)
 {
     // Beetstra et al. (2007, AIChE J. 53:489), Re -> 0: F = 10 phi/eps^2 + eps^2 (1 + 1.5 sqrt phi)
-    // with F_d = 3 pi mu d eps |u - V| F; the first term is Carman-Kozeny (constant 180) in their
-    // normalisation, so at phi = 0.6 F / (10 phi/eps^2) = 1.0092 (by hand).
-    const double phi = 0.6, eps = 1 - phi;
-    const rfb::DragInput in{eps, 1e-9, 2e-3, 1.205, 1.8e-5};
-    const double carmanKozeny = 3 * M_PI * 1.8e-5 * 2e-3 * eps * 10 * phi / (eps * eps);
-    EXPECT_NEAR(rfb::dragBeetstra(in) / carmanKozeny, 1.0092241, 1e-6);
-    // Against the paper's Ergun (eq. 13 with eq. 5, viscous term only at this slip): Carman's 180
-    // over Ergun's 150, times eps, because eq. 13 divides by eps where Beetstra's F_d does not.
-    EXPECT_NEAR(rfb::dragBeetstra(in) / rfb::dragErgun(in), 1.2 * eps * 1.0092241, 1e-5);
+    // with their drag F_d = 3 pi mu d eps |u - V| F (model A's); the law gives the whole fluid
+    // force F_d / eps. A packed bed's drop n F_d / eps with the first term alone is Carman-Kozeny,
+    // dP/L = 180 mu phi^2 U / (eps^3 d^2), U = eps |u - V| (written here from n = phi / V_p), so at
+    // phi = 0.6 the ratio is F / (10 phi/eps^2) = 1.0092 (by hand).
+    const double phi = 0.6, eps = 1 - phi, mu = 1.8e-5, d = 2e-3, slip = 1e-9;
+    const rfb::DragInput in{eps, slip, d, 1.205, mu};
+    const double vp = M_PI / 6 * d * d * d;
+    const double carmanKozeny = 180 * mu * phi * phi * eps * slip / (eps * eps * eps * d * d) * vp / phi;
+    EXPECT_NEAR(rfb::dragBeetstra(in) * slip / carmanKozeny, 1.0092241, 1e-6);
+    // Against the paper's Ergun (eq. 13 with eq. 5, viscous term only at this slip, also the whole
+    // force): Carman's 180 over Ergun's 150. (Before 2026-12-15 the law returned F_d itself, eps
+    // times this: Beetstra runs had an eps-times-too-weak drag in both models.)
+    EXPECT_NEAR(rfb::dragBeetstra(in) / rfb::dragErgun(in), 1.2 * 1.0092241, 1e-5);
 }
 
 #include "MinimumFluidization.h"
