@@ -133,5 +133,5 @@ endforeach()
 # The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
-  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE} PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
 endforeach()

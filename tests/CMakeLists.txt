@@ -75,5 +75,5 @@ endif()
 # drivers and tools its MPI launcher (tests/tools/mpi_launch.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
-  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE} PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
 endforeach()

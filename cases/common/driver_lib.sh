@@ -2,13 +2,15 @@
 # cases/rfb-dem/Allrun); source it, do not run it. Sets ROOT (the project), BIN (its
 # executables: $RFB_BIN when set, as ctest sets it to its own build's bin/, else build/bin), PYTHON (Debian's, which has numpy and matplotlib; override with PYTHON=...),
 # MPIEXEC (the MPI launcher: $RFB_MPIEXEC when set, as ctest sets it to the build's, else mpirun),
-# WM_PROJECT_DIR for Debian's OpenFOAM tools, the option checks every driver uses, and the
+# WM_PROJECT_DIR for Debian's OpenFOAM tools, PYTHONPATH to this tree's python/ (the rfbcoating
+# package, whatever an installed rfbcoating.pth points at), the option checks every driver uses, and the
 # run helpers (mpi_launch, run_logged, check_ranks, run_cfd_dem_foam).
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 BIN="${RFB_BIN:-$ROOT/build/bin}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 MPIEXEC="${RFB_MPIEXEC:-mpirun}"
 export WM_PROJECT_DIR=/usr/share/openfoam
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"
 
 die() { echo "Allrun: error: $*" >&2; exit 2; }
 need() { [[ $# -ge 2 && -n "$2" ]] || die "option $1 needs a value"; }

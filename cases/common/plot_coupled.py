@@ -17,14 +17,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
-import circulation  # noqa: E402
-from bed_load import turning_bed  # noqa: E402
-from paper_params import read as paper_parameters  # noqa: E402
-from foam_fields import read_field  # noqa: E402
-from postprocess import read_dump  # noqa: E402
+from rfbcoating import circulation  # noqa: E402
+from rfbcoating.liggghts import read_dump  # noqa: E402
+from rfbcoating.openfoam import read_field, read_pressure_drop  # noqa: E402
+from rfbcoating.params import read as paper_parameters  # noqa: E402
+from bed_load import turning_bed  # noqa: E402  (next to this script)
 
 R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius; voidage of a bubble cell
 
@@ -150,7 +147,7 @@ def bubbling(run, case, lines):
 
 
 def paper_circulation(run, period):
-    """The paper's estimator on the 100 tracked particles (cases/common/circulation.py)."""
+    """The paper's estimator on the 100 tracked particles (rfbcoating.circulation)."""
     path = os.path.join(run, "VTK-particles", "tracked.txt")
     case = read_case(run)
     if not os.path.exists(path):
@@ -170,11 +167,9 @@ def main():
     p.add_argument("--omega", type=float, required=True)
     a = p.parse_args()
     post = os.path.join(a.run, "postProcessing")
-    rows = [l.split() for l in open(os.path.join(post, "pressureDrop.dat")) if not l.startswith("#")]
-    if not rows:
+    t, dp = (list(x) for x in read_pressure_drop(os.path.join(post, "pressureDrop.dat")))
+    if not t:
         sys.exit("plot_coupled.py: no pressure drop rows")
-    t = [float(r[0]) for r in rows]
-    dp = [float(r[1]) for r in rows]
     # fully fluidized (the bed's whole weight in the centrifugal field):
     # (1 - eps)(rho_p - rho_f) omega^2 (R^2 - r_i^2) / 2 with eps = 0.4, r_i = 0.048 m
     full = 0.6 * (1373 - 1.205) * a.omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2

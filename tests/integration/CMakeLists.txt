@@ -51,5 +51,5 @@ endforeach()
 # The tools launch MPI runs with the build's launcher (tests/tools/mpi_launch.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
-  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_MPIEXEC=${MPIEXEC_EXECUTABLE})
+  set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_MPIEXEC=${MPIEXEC_EXECUTABLE} PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
 endforeach()

@@ -1,16 +1,15 @@
 #!/usr/bin/python3
-"""The paper's circulation estimator (cases/common/circulation.py) against hand-built C_m(t)
+"""The paper's circulation estimator (rfbcoating.circulation) against hand-built C_m(t)
 series whose passes and circulation times are known, and its dump reader against a dump
 written here (a snapshot cut by a stopped run is dropped, another particle set refused)."""
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common"))
-import circulation  # noqa: E402
+from rfbcoating import circulation
+from rfbcoating.liggghts import DumpError
 
 DT = 1.5e-3  # s between samples
 
@@ -70,9 +69,12 @@ def main():
             for step, pid in ((100, 3), (200, 4)):
                 f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
                         f"ITEM: ATOMS id f_spray[1]\n{pid} 1\n")
-        result = subprocess.run([sys.executable, "-c", f"import sys; sys.path.insert(0, {os.path.dirname(circulation.__file__)!r}); "
-                                 f"import circulation; circulation.read_tracked({bad!r}, 1.5e-5)"], capture_output=True, text=True)
-        check(result.returncode != 0 and "other particles" in result.stderr, "another particle set is refused")
+        try:
+            circulation.read_tracked(bad, 1.5e-5)
+            refused = ""
+        except DumpError as e:
+            refused = str(e)
+        check("other particles" in refused and bad in refused, f"another particle set is refused: {refused!r}")
     print("passed")
 
 
