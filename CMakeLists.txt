@@ -70,6 +70,7 @@ if(RFB_WITH_LIGGGHTS)
   add_subdirectory(liggghts-plugin)
 endif()
 add_subdirectory(tests)
+add_subdirectory(python)  # rfbcoating's tools (rfb-compare, rfb-import) and its unit tests
 option(RFB_WITH_OPENFOAM "Build the OpenFOAM solver (needs Debian's openfoam/libopenfoam; fetches their source package once)" ON)
 if(RFB_WITH_OPENFOAM)
   include(cmake/OpenFOAM.cmake)

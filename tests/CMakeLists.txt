@@ -8,7 +8,7 @@ add_executable(rfbUnitTests
   unit/test_bed_expansion.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
-# the paper's circulation estimator (cases/common/circulation.py) against hand-built series
+# the paper's circulation estimator (rfbcoating.circulation) against hand-built series
 add_test(NAME circulation_estimator_matches_hand_built_series
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_circulation_estimator.py)
 set_tests_properties(circulation_estimator_matches_hand_built_series PROPERTIES LABELS unit)

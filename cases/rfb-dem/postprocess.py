@@ -7,133 +7,19 @@ Writes profile.csv    radial solid-fraction profile of the spun-up bed
        coating_cv.png Cv(t) and the never-coated fraction during coating (paper eq. 19, Fig. 9)
        summary.txt / summary.json
 
-Radial solid fraction: bins in r = sqrt(x^2 + z^2) (distance from the vessel axis, the same in
-both frames); the solid volume of each sphere is split over the bins by a fixed set of 552
-sample points filling the sphere evenly, so the profile is smooth and the bins sum to the
-total particle volume exactly; solid fraction = solid volume / (pi (r2^2 - r1^2) depth).
-
-Inner bed radius r_in: the plateau solid fraction phi_p is the median of the bins holding more
-than half the largest bin value (the bed's interior, robust to the layering at the wall); r_in
-is the smallest radius where the profile reaches phi_p / 2, interpolated linearly between bin
-centres. Also reported: the equivalent radius r_eq of a uniform bed at phi_p holding the same
-solid volume, R^2 - r_eq^2 = V_s / (pi depth phi_p). Bed thickness = R - r_in.
+The radial solid-fraction profile and the inner bed radius r_in: rfbcoating.bed (its docstring
+gives the definitions). Bed thickness = R - r_in.
 """
 import argparse
-import csv
 import json
-import math
 import os
-import re
 import sys
 
-import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-import paper_params  # noqa: E402
-
-
-def read_dump(path):
-    """Columns of a LIGGGHTS text dump (one snapshot) as a dict of arrays."""
-    with open(path) as f:
-        lines = f.readlines()
-    for i, line in enumerate(lines):
-        if line.startswith("ITEM: ATOMS"):
-            names = line.split()[2:]
-            data = np.loadtxt(lines[i + 1:], ndmin=2)
-            return {n: data[:, k] for k, n in enumerate(names)}
-    raise RuntimeError("%s: no ITEM: ATOMS section" % path)
-
-
-def sphere_samples(n=10):
-    """Cell centres of an n^3 grid over [-1, 1]^3 that lie in the unit sphere (552 for n=10)."""
-    g = (np.arange(n) + 0.5) / n * 2.0 - 1.0
-    X, Y, Z = np.meshgrid(g, g, g, indexing="ij")
-    pts = np.column_stack([X.ravel(), Y.ravel(), Z.ravel()])
-    return pts[(pts ** 2).sum(axis=1) <= 1.0]
-
-
-def radial_profile(x, z, radius, depth, R, width):
-    """Bin edges and solid fraction per annular bin from the axis to R."""
-    edges = np.arange(0.0, R + 0.5 * width, width)
-    if edges[-1] < R:
-        edges = np.append(edges, R)
-    edges[-1] = R
-    samples = sphere_samples()
-    solid = np.zeros(len(edges) - 1)
-    volume = 4.0 / 3.0 * math.pi * radius ** 3
-    for start in range(0, len(x), 2000):
-        sl = slice(start, start + 2000)
-        px = x[sl, None] + radius[sl, None] * samples[None, :, 0]
-        pz = z[sl, None] + radius[sl, None] * samples[None, :, 2]
-        r = np.hypot(px, pz).ravel()
-        w = np.repeat(volume[sl] / len(samples), len(samples))
-        idx = np.clip(np.searchsorted(edges, r, side="right") - 1, 0, len(solid) - 1)
-        solid += np.bincount(idx, weights=w, minlength=len(solid))
-    annulus = math.pi * (edges[1:] ** 2 - edges[:-1] ** 2) * depth
-    return edges, solid / annulus, solid
-
-
-def inner_radius(edges, phi):
-    """(r_in, phi_plateau): first crossing of phi_plateau / 2 from the axis outward."""
-    centres = 0.5 * (edges[1:] + edges[:-1])
-    interior = phi > 0.5 * phi.max()
-    plateau = float(np.median(phi[interior]))
-    half = 0.5 * plateau
-    above = np.nonzero(phi >= half)[0]
-    k = int(above[0])
-    if k == 0:
-        return float(centres[0]), plateau
-    r0, r1, p0, p1 = centres[k - 1], centres[k], phi[k - 1], phi[k]
-    return float(r0 + (half - p0) / (p1 - p0) * (r1 - r0)), plateau
-
-
-def analyse_bed(dump, depth, R, width):
-    b = read_dump(dump)
-    edges, phi, solid = radial_profile(b["x"], b["z"], b["radius"], depth, R, width)
-    r_in, plateau = inner_radius(edges, phi)
-    vs = float((4.0 / 3.0 * math.pi * b["radius"] ** 3).sum())
-    r_eq = math.sqrt(max(R ** 2 - vs / (math.pi * depth * plateau), 0.0))
-    return {"edges": edges, "phi": phi, "solid": solid, "r_in": r_in, "plateau": plateau,
-            "r_eq": r_eq, "solid_volume": vs, "N": int(len(b["x"])),
-            "r_centre_min": float(np.hypot(b["x"], b["z"]).min())}
-
-
-def read_run_info(run):
-    info = {}
-    path = os.path.join(run, "run_info.txt")
-    if os.path.exists(path):
-        with open(path) as f:
-            for line in f:
-                if "=" in line:
-                    k, v = line.rstrip("\n").split("=", 1)
-                    info[k.strip()] = v.strip()
-    return info
-
-
-def loop_times(log):
-    """[(seconds, procs, steps, atoms)] from the 'Loop time of' lines of a LIGGGHTS log."""
-    out = []
-    if not os.path.exists(log):
-        return out
-    pat = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
-    with open(log) as f:
-        for line in f:
-            m = pat.search(line)
-            if m:
-                out.append((float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))))
-    return out
-
-
-def read_coating(path):
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        return None
-    cols = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-    return cols
+from rfbcoating import params as paper_params
+from rfbcoating.bed import analyse_bed, inner_radius, radial_profile, sphere_samples  # noqa: F401
+from rfbcoating.liggghts import loop_times, read_dump  # noqa: F401
+from rfbcoating.runs import read_fix_coating as read_coating, read_run_info  # noqa: F401
 
 
 def plot_cv(coat, t0, png, title):

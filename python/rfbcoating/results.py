@@ -179,7 +179,8 @@ def write(folder, manifest, coating=None, particles_cm=None, circulation=None, p
 
 def read_table(path, columns, integer=(), ordered=None):
     """Columns of a CSV file with a header line: a dict name -> numpy array for the named columns
-    (they must all be there; other columns are kept too). ordered: a column that may not decrease."""
+    (they must all be there and hold finite numbers; other columns are kept, as numbers when they
+    all parse, else as text). ordered: a column that may not decrease."""
     try:
         with open(path, newline="") as f:
             lines = list(csv.reader(f))
@@ -208,6 +209,9 @@ def read_table(path, columns, integer=(), ordered=None):
             values[h].append(v)
     out = {}
     for h in header:
+        if h not in columns:  # a column of its own: numbers when it holds numbers, else text
+            out[h] = np.array(values[h], dtype=float) if all(_parses(float, v) for v in values[h]) else np.array(values[h])
+            continue
         kind = int if h in integer else float
         try:
             array = np.array([kind(v) for v in values[h]], dtype=kind)

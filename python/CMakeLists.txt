@@ -1,0 +1,27 @@
+# The rfbcoating package's command-line tools as small wrappers in the build's bin/
+# (docs/results-format.md): /usr/bin/python3 -m <module> with PYTHONPATH at this tree's python/,
+# so build/bin/rfb-compare works without scripts/setup.sh's rfbcoating.pth.
+foreach(_tool "rfb-compare;rfbcoating.compare" "rfb-import;rfbcoating.importers")
+  list(GET _tool 0 TOOL)
+  list(GET _tool 1 MODULE)
+  set(SOURCE_DIR ${PROJECT_SOURCE_DIR})
+  set(PYTHON ${Python3_EXECUTABLE})
+  configure_file(tool.sh.in ${CMAKE_BINARY_DIR}/bin/${TOOL} @ONLY
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+endforeach()
+
+# Unit tests of the package (tests/python): the format's round trip and bad inputs, the coating
+# statistics against hand values, the importers; rfb-compare through the build's wrapper.
+foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
+              "rfbcoating_coating_statistics_match_hand_values;test_coating.py"
+              "rfb_import_dumps_and_mapped_csv_match_their_samples;test_importers.py")
+  list(GET _test 0 _name)
+  list(GET _test 1 _file)
+  add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/${_file})
+endforeach()
+add_test(NAME rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/test_compare.py --compare ${CMAKE_BINARY_DIR}/bin/rfb-compare)
+set_tests_properties(rfbcoating_results_round_trip_and_bad_inputs rfbcoating_coating_statistics_match_hand_values
+                     rfb_import_dumps_and_mapped_csv_match_their_samples
+                     rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2 PROPERTIES LABELS unit
+                     ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)
