@@ -7,7 +7,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
 
 PACKAGES="build-essential cmake libgtest-dev openmpi-bin libopenmpi-dev liggghts libliggghts-dev \
-python3 python3-numpy python3-matplotlib openfoam libopenfoam dpkg-dev bzip2 xz-utils patch"
+python3 python3-numpy python3-scipy python3-matplotlib openfoam libopenfoam dpkg-dev bzip2 xz-utils patch"
 
 missing=""
 for p in $PACKAGES; do
@@ -27,6 +27,18 @@ if [ -n "$missing" ]; then
 else
   echo "setup: all Debian packages present"
 fi
+
+# The project's Python package (python/rfbcoating) for /usr/bin/python3, as an editable install:
+# a .pth file naming this tree's python/ in Debian's site directory for local packages (root) or
+# the user site. ctest and the case drivers set PYTHONPATH to their own tree's python/ anyway.
+if [ "$(id -u)" -eq 0 ]; then
+  SITE=$(/usr/bin/python3 -c 'import sys; print("/usr/local/lib/python%d.%d/dist-packages" % sys.version_info[:2])')
+else
+  SITE=$(/usr/bin/python3 -m site --user-site)
+fi
+mkdir -p "$SITE"
+echo "$ROOT/python" > "$SITE/rfbcoating.pth.tmp" && mv "$SITE/rfbcoating.pth.tmp" "$SITE/rfbcoating.pth"
+echo "setup: rfbcoating (python/) for /usr/bin/python3 through $SITE/rfbcoating.pth"
 
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release

@@ -250,3 +250,7 @@ echo "wall_coupled_s=$wall" >> "$runDir/run_info.txt"
 echo "Allrun: cfdDemFoam took $wall s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
 "$PYTHON" "$FBDIR/plot_fb.py" "$runDir" || die "plotting failed"
+# the run in the results format rfb-results/1 (docs/results-format.md), read back before the driver ends
+"$PYTHON" "$COMMON/write_results.py" "$runDir" --kind fb --case "$(basename "$caseDir")" --G 1 \
+    --u0-over-umf "$multiple" --notes "$variant bed, model $model, voidage $voidage" ||
+    die "$runDir/results: rfb-results/1 not written or not valid (write_results.py)"

@@ -202,3 +202,7 @@ echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
 postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeCellCentres" 2>&1 || echo "Allrun: warning: writeCellCentres failed (see log)"
 "$PYTHON" "$COMMON/plot_coupled.py" "$runDir" --u0 "$u0" --omega "$omega" || die "plotting failed"
+# the run in the results format rfb-results/1 (docs/results-format.md), read back before the driver ends
+"$PYTHON" "$COMMON/write_results.py" "$runDir" --kind rfb --case "$(basename "$caseDir")" --G "$G" --u0 "$u0" \
+    --u0-over-umf "$multiple" --notes "$variant slice, $frame frame, model $model, voidage $voidage, umf $umf" ||
+    die "$runDir/results: rfb-results/1 not written or not valid (write_results.py)"
