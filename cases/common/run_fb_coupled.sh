@@ -122,9 +122,9 @@ if [[ "$np" -gt 1 ]]; then
     mpi_launch "$np"
     for tool in decomposePar reconstructPar; do command -v "$tool" >/dev/null || die "$tool (OpenFOAM) not on PATH"; done
 fi
-dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
+dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
 if [[ "$variant" == full ]]; then
-    depth=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(p.read()['depth0'])"); periodic=0
+    depth=$("$PYTHON" -c "from rfbcoating import params as p; print(p.read()['depth0'])"); periodic=0
 else depth="$sliceDepth"; periodic=1; fi
 
 key() { sed -n "s/^$1=//p" "$2" | tail -1; }

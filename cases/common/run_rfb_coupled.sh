@@ -135,12 +135,12 @@ if [[ -n "$bedG" ]] && awk -v a="$bedG" -v b="$G" 'BEGIN { exit !(a != b) }'; th
     echo "Allrun: warning: the bed $restart was spun up at $bedG G; this run is at $G G"
 fi
 
-omega=$("$PYTHON" -c "import sys; sys.path.insert(0, '$COMMON'); import paper_params as p; print(repr(p.omega_for_G($G)))")
-dt=$("$PYTHON" -c "import sys; sys.path.insert(0,'$COMMON'); import paper_params as p; print(repr(p.read()['dt']))")
+omega=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.omega_for_G($G)))")
+dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
 bedDump="$(dirname "$restart")/bed_spunup.dump"
 [[ -f "$bedDump" ]] || die "$bedDump (the spun-up bed's particles) not found next to the restart"
 if [[ -z "$coneHeight" ]]; then  # the paper's: the packed inner bed radius, measured on the spun-up bed
-    coneHeight=$("$PYTHON" -c "import sys; sys.path.insert(0, '$ROOT/cases/rfb-dem'); from postprocess import analyse_bed; print('%.4f' % analyse_bed('$bedDump', $depth, 0.06, 0.001)['r_in'])") ||
+    coneHeight=$("$PYTHON" -c "from rfbcoating.bed import analyse_bed; print('%.4f' % analyse_bed('$bedDump', $depth, 0.06, 0.001)['r_in'])") ||
         die "could not read the inner bed radius from $bedDump: give --cone-height"
 fi
 umfArgs=(--umf annulus)
