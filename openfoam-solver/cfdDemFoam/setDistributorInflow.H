@@ -1,8 +1,9 @@
 // Distributor inflow (couplingProperties/distributor, optional): gas enters through the
 // distributor at the superficial velocity u0: radially inward through a cylindrical one (`axis`,
 // the RFB's), or along `direction` through a flat one (the FB's plate). Swirl `none`: no
-// tangential velocity in the lab (the paper's slip wall); `vessel`: co-rotating with the
-// distributor, at vesselOmega (default: the frame's omega; a lab-frame run must give it).
+// tangential velocity in the lab; `vessel`: co-rotating with the distributor, at vesselOmega
+// (default: the frame's omega; a lab-frame run must give it); `slip` (the paper's slip wall):
+// the tangential velocity relative to the turning wall continued from the next cell.
 // In the rotating frame the lab velocity is seen minus omega x r.
 // The inflow is set interstitial, u0/eps_face, every step after the voidage update, so that the
 // gas volume flux is u0 A whatever the patch's voidage says lies behind the distributor: 1 for a
@@ -18,6 +19,7 @@ label distributorPatch = -1;
 vectorField distributorSuperficial;  // u0 along the inflow: divided by the face voidage each step
 vectorField distributorCarried;      // swirl and -omega x r: the same at any voidage
 bool distributorSlip = false;        // swirl slip: the tangential velocity of the cell next to the face
+vector distributorWallOmega(Zero);   // swirl slip: the vessel's rate in the solved frame (0 in the rotating one)
 scalar distributorRamp = 0;
 if (couplingProperties.found("distributor"))
 {
@@ -54,9 +56,10 @@ if (couplingProperties.found("distributor"))
     }
     distributorSlip = swirl == "slip";
     const vector vesselOmega(dist.lookupOrDefault<vector>("vesselOmega", omega.value()));
-    if (swirl == "vessel" && mag(vesselOmega) == 0)
+    distributorWallOmega = vesselOmega - omega.value();
+    if ((swirl == "vessel" || swirl == "slip") && mag(vesselOmega) == 0)
     {
-        FatalIOErrorInFunction(dist) << "swirl vessel needs the vessel's rate: give vesselOmega "
+        FatalIOErrorInFunction(dist) << "swirl " << swirl << " needs the vessel's rate: give vesselOmega "
             "(rad/s) in the lab frame, where frame/omega is 0" << exit(FatalIOError);
     }
     if (!isA<fixedValueFvPatchVectorField>(U.boundaryField()[patchi]))
@@ -104,10 +107,20 @@ auto setDistributorInflow = [&]()
     }
     if (distributorSlip)
     {
-        const vectorField nextToFace(U.boundaryField()[distributorPatch].patchInternalField());
-        const vectorField n(mesh.boundary()[distributorPatch].nf());
+        // a slip wall turning with the vessel: the gas's tangential velocity relative to the wall
+        // is continued from the cell next to the face, u_face = u_cell + w x (r_face - r_cell)
+        // with w the wall's rate in the solved frame (0 in the rotating frame), so that both
+        // frames see the same flow (without the w term the lab-frame bed ran 0.04 m/s further
+        // ahead of the vessel and its drop was 2.5 % higher: docs/verification-coupling.md)
+        const fvPatch& patch = mesh.boundary()[distributorPatch];
+        const vectorField slip
+        (
+            U.boundaryField()[distributorPatch].patchInternalField()
+          + (distributorWallOmega ^ (patch.Cf() - patch.Cn()))
+        );
+        const vectorField n(patch.nf());
         U.boundaryFieldRef()[distributorPatch] ==
-            share*distributorSuperficial/faceVoidage + (nextToFace - n*(n & nextToFace));
+            share*distributorSuperficial/faceVoidage + (slip - n*(n & slip));
         return;
     }
     U.boundaryFieldRef()[distributorPatch] ==
