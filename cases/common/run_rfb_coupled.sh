@@ -33,6 +33,8 @@ Usage: Allrun [options]
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
+  --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's;
+                     interpolated: cell-point interpolation at the particle's position)
   --steps N          DEM steps per CFD step (default 10)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1; 0: at once)
   --swirl slip|none|vessel  tangential gas velocity at the distributor: slip (default): that of the
@@ -54,7 +56,7 @@ Usage: Allrun [options]
 USAGE
 }
 
-swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre steps=10 restart="" runDir=""
+swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -73,6 +75,7 @@ while [[ $# -gt 0 ]]; do
         --model) need "$@"; model="$2"; shift 2 ;;
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --filter) need "$@"; filter="$2"; shift 2 ;;
         --frame) need "$@"; frame="$2"; shift 2 ;;
@@ -98,6 +101,7 @@ positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90
 filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
+[[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
 positive --end "$end"
 [[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
@@ -148,13 +152,18 @@ case "$umf" in
     wenyu) umfArgs=(--umf wenyu) ;;
     ramp)
         umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
+        [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
+        # one measurement per cache entry: a second run that needs it waits for the first's
+        mkdir -p "$(dirname "$umfCache")"
+        exec 9> "$umfCache.lock"
+        flock 9 || die "cannot lock $umfCache.lock"
         if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
-            mkdir -p "$(dirname "$umfCache")"
             echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
             "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --filter "$filter" --swirl "$swirl" \
-                --model "$model" --steps "$steps" $([[ "$viscous" == false ]] && echo --inviscid) \
+                --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
         fi
+        exec 9>&-
         umfValue=$("$PYTHON" -c "import json, math, sys; v = json.load(open(sys.argv[1]))['umf_ramp']; sys.exit(1) if not math.isfinite(v) else print(repr(v))" "$umfCache/umf_ramp.json") ||
             die "$umfCache/umf_ramp.json holds no finite umf_ramp: see $umfCache/umf_ramp.png (or use --umf annulus)"
         echo "Allrun: u_mf measured by the pressure ramp: $umfValue m/s ($umfCache/umf_ramp.json)"
@@ -168,13 +177,14 @@ grep '^warning' <<< "$umfReport" | sed 's/^/Allrun: rfb-umf: /' || true
 labFrame=0 gasOmega=$omega
 [[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
 suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
+[[ "$fluidVelocity" != cell ]] && suffix+="-fluid$fluidVelocity"
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
        "$runDir"/{log.*,screen.liggghts,summary.txt,*.png}  # nothing of an earlier run may pass for this one's
 cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
-    sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@OMEGA@|$omega|" \
+    sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"

@@ -22,6 +22,7 @@ CASES = [
     (RFB, ["--cone-height", "0"], "--cone-height must be > 0, got '0'"),
     (RFB, ["--half-angle", "95"], "--half-angle must be in (0, 90), got '95'"),
     (RFB, ["--track-seed", "x"], "--track-seed expects a positive integer, got 'x'"),
+    (RFB, ["--fluid-velocity", "nodal"], "--fluid-velocity must be cell or interpolated, got 'nodal'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
     # the MPI launcher is $RFB_MPIEXEC (cases/common/driver_lib.sh): a missing one is named
