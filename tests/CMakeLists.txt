@@ -57,6 +57,11 @@ foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_veloci
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
+# Lab against rotating frame and 2 ranks against 1 with rfb-compare, tolerances from the seed
+# spread (validation/paper/coupled_compare.py); quick: the pipeline only, the full run asserts.
+add_test(NAME coupled_compare_frames_and_ranks_pipeline_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/coupled_compare.py --quick)
+set_tests_properties(coupled_compare_frames_and_ranks_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 # (the pipeline only: the quick runs are too short to assert the frames agree; the full run asserts)
 add_test(NAME coupled_frame_equivalence_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
