@@ -111,6 +111,11 @@ add_test(NAME fb_reduced_coupled_case_stays_bounded_np2
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np 2 --end 0.02 --settle 0.2)
 set_tests_properties(fb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS integration
   PROCESSORS 2 TIMEOUT 900)
+# The same FB slice with stock DPMFoam (cases/fb-dpmfoam/smoke_test.py): 30 steps from our settled
+# bed, every particle in the box, drop within [0.5, 5] bed weights, results/ readable (about 25 s).
+add_test(NAME fb_dpmfoam_case_runs_bounded_and_writes_results
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-dpmfoam/smoke_test.py --steps 30)
+set_tests_properties(fb_dpmfoam_case_runs_bounded_and_writes_results PROPERTIES LABELS integration TIMEOUT 300)
 
 # Gas-side frame terms (Coriolis, centrifugal, transformed inflow): the gas alone in the RFB
 # annulus against the analytic sink + free vortex, and the rotating-frame run against the

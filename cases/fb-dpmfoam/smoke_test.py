@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Smoke test of cases/fb-dpmfoam (ctest, label integration): ./Allrun for --steps DPMFoam steps
+(default 30, 4.5 ms) from our settled bed in a temporary folder, the spray open from t = 0, then
+post.py. Passes when Allrun exits 0, every one of the settled bed's particles is still in the box
+(centres a radius inside the walls, below the outlet), the drop in Pa is finite and between half
+and five times the bed's weight per area (a packed bed pushed at u0 = 1.8 u_mf: Ergun above the
+weight), and results/ reads back as rfb-results/1 with the particle count, coating rows and the
+pressure-drop series."""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from rfbcoating import results
+
+from post import dpmfoam_samples  # this folder's post.py
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+WEIGHT_PA = 276.5  # N m g / (W D) of the slice (cases/fb-paper/README.md)
+
+
+def fail(msg):
+    print("FAIL: %s" % msg)
+    sys.exit(1)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--steps", type=int, default=30)
+    ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--keep", action="store_true", help="keep the run folder")
+    a = ap.parse_args()
+    work = tempfile.mkdtemp(prefix="fb-dpmfoam-smoke-")
+    run = os.path.join(work, "run")
+    end = a.steps * 1.5e-4
+    cmd = [os.path.join(HERE, "Allrun"), "--end", "%.6g" % end, "--np", str(a.np), "--run-dir", run,
+           "--coat-start", "0", "--sample", "5"]
+    print(" ".join(cmd), flush=True)
+    r = subprocess.run(cmd)
+    if r.returncode != 0:
+        fail("Allrun exited with %d (%s)" % (r.returncode, os.path.join(run, "log.DPMFoam")))
+    res = results.read(os.path.join(run, "results"))
+    n = res.manifest["particles"]
+    if n != 3529:
+        fail("results/manifest.json: %d particles, the settled slice has 3529" % n)
+    times = np.unique(res.particles_cm["time"])
+    last = res.particles_cm["cm"][res.particles_cm["time"] == times[-1]]
+    if len(last) != n:
+        fail("particles_cm.csv: %d particles at t = %g s, expected %d" % (len(last), times[-1], n))
+    s = json.load(open(os.path.join(run, "summary.json")))
+    if s["lost_particles"]:
+        fail("%d particles lost (escaped or not matched)" % s["lost_particles"])
+    t, frames, _ = dpmfoam_samples(run)
+    x, z = frames[-1][:, 0], frames[-1][:, 2]
+    if not (np.all(np.abs(x) <= 0.06 - 0.0009) and np.all(z >= 0.0009) and np.all(z < 0.25)):
+        fail("a centre outside the box at t = %g s: |x| max %g, z in [%g, %g] m" % (t[-1], np.abs(x).max(), z.min(), z.max()))
+    dp = res.pressure_drop["dp"]
+    if not np.all(np.isfinite(dp)) or not (0.5 * WEIGHT_PA < dp[-1] < 5 * WEIGHT_PA):
+        fail("pressure drop %g Pa at the end, expected within [%g, %g] Pa" % (dp[-1], 0.5 * WEIGHT_PA, 5 * WEIGHT_PA))
+    if len(res.coating["time"]) == 0:
+        fail("coating.csv has no rows")
+    print("PASS: %d steps, %d particles in the box, drop %.1f Pa (%.2f of the weight), %d coating rows, "
+          "mean C_m %.0f steps" % (a.steps, n, dp[-1], dp[-1] / WEIGHT_PA, len(res.coating["time"]), np.mean(last)))
+    if not a.keep:
+        shutil.rmtree(work, ignore_errors=True)
+    else:
+        print("kept %s" % run)
+
+
+if __name__ == "__main__":
+    main()

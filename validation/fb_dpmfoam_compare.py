@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""Ours (cfdDemFoam + LIGGGHTS, cases/fb-paper --reduced) against stock DPMFoam (cases/fb-dpmfoam)
+on the FB slice: both runs' coating counted the same way from their particle positions
+(cases/fb-dpmfoam/post.py, every 1.5 ms, the same spray start), on their common time window, then
+rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, thinned), compare/
+(rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json.
+
+    validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR]
+    validation/fb_dpmfoam_compare.py --quick     # 40-step runs of both, the pipeline only (ctest)
+
+The runs themselves (full mode; each made when missing, DPMFoam resumable in pieces):
+    cases/fb-paper/Allrun --reduced --ramp 0 --coat-start 0.8 --dump-every 100 --end 4 --run-dir RUN
+    cases/fb-dpmfoam/Allrun --end T --run-dir RUN   [then --resume --end T2 ...]
+"""
+import argparse
+import datetime
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CASE = os.path.join(ROOT, "cases", "fb-dpmfoam")
+PY = "/usr/bin/python3"
+
+
+def sh(cmd, **kw):
+    print("fb_dpmfoam_compare.py: " + " ".join(cmd), flush=True)
+    r = subprocess.run(cmd, **kw)
+    return r.returncode
+
+
+def env():
+    e = dict(os.environ)
+    e["PYTHONPATH"] = os.path.join(ROOT, "python") + (":" + e["PYTHONPATH"] if e.get("PYTHONPATH") else "")
+    return e
+
+
+def last_sample_time(run, liggghts):
+    out = subprocess.run([PY, "-c", "import sys; sys.argv=['post.py']; import post; "
+                          "t=(post.liggghts_samples(%r, 0.5)[0] if %r else post.dpmfoam_samples(%r)[0]); print(t[-1])"
+                          % (run, liggghts, run)], capture_output=True, text=True, cwd=CASE, env=env())
+    if out.returncode != 0:
+        sys.exit("fb_dpmfoam_compare.py: cannot read the samples of %s: %s" % (run, out.stderr[-500:]))
+    return float(out.stdout.split()[-1])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--ours", default=os.path.join(CASE, "run", "ours-4s"))
+    ap.add_argument("--dpmfoam", default=os.path.join(CASE, "run", "fb-1.8umf"))
+    ap.add_argument("--coat-start", type=float, default=None, help="common spray start, s on the gas clock "
+                    "(default 0.8, the cases' own; quick: 0)")
+    ap.add_argument("--until", type=float, help="end of the common window (default: the shorter run's end)")
+    ap.add_argument("--out", default=None, help="default validation/results/fb-dpmfoam (quick: a temporary folder)")
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    work = None
+    if a.quick:
+        work = tempfile.mkdtemp(prefix="fb-dpmfoam-compare-")
+        a.ours, a.dpmfoam = os.path.join(work, "ours"), os.path.join(work, "dpmfoam")
+        a.out = a.out or os.path.join(work, "out")
+        coat = 0.0 if a.coat_start is None else a.coat_start
+        if sh([os.path.join(ROOT, "cases", "fb-paper", "Allrun"), "--reduced", "--ramp", "0", "--coat-start", "0",
+               "--dump-every", "100", "--end", "0.006", "--run-dir", a.ours], env=env()) != 0:
+            sys.exit("fb_dpmfoam_compare.py: our quick run failed")
+        if sh([os.path.join(CASE, "Allrun"), "--end", "0.006", "--sample", "5", "--run-dir", a.dpmfoam,
+                "--coat-start", "0", "--no-post"],
+              env=env()) != 0:
+            sys.exit("fb_dpmfoam_compare.py: the DPMFoam quick run failed")
+    else:
+        a.out = a.out or os.path.join(ROOT, "validation", "results", "fb-dpmfoam")
+        coat = 0.8 if a.coat_start is None else a.coat_start
+        for run, what in ((a.ours, "cases/fb-paper/Allrun --reduced --ramp 0 --coat-start 0.8 --dump-every 100 --end 4 --run-dir"),
+                          (a.dpmfoam, "cases/fb-dpmfoam/Allrun --run-dir")):
+            if not os.path.isdir(run):
+                sys.exit("fb_dpmfoam_compare.py: no run %s: make it with %s %s" % (run, what, run))
+    until = a.until or min(last_sample_time(a.ours, True), last_sample_time(a.dpmfoam, False))
+    os.makedirs(a.out, exist_ok=True)
+    cm_every = max(0.05, round(until / 10, 2))
+    for run, name, flag in ((a.ours, "ours", ["--liggghts"]), (a.dpmfoam, "dpmfoam", [])):
+        if sh([PY, os.path.join(CASE, "post.py"), run] + flag + ["--coat-start", repr(coat), "--until", repr(until),
+              "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name)], env=env(), stdout=subprocess.DEVNULL) != 0:
+            sys.exit("fb_dpmfoam_compare.py: post.py failed on %s" % run)
+    status = sh([os.path.join(ROOT, "build", "bin", "rfb-compare"), os.path.join(a.out, "ours"), os.path.join(a.out, "dpmfoam"),
+                 "--out", os.path.join(a.out, "compare")], env=env())
+    if status not in (0, 1):
+        sys.exit("fb_dpmfoam_compare.py: rfb-compare failed (%d)" % status)
+    summaries = {}
+    for name in ("ours", "dpmfoam"):
+        with open(os.path.join(a.out, name + ".summary.json")) as f:
+            summaries[name] = json.load(f)
+    stamp = {"date": datetime.datetime.utcnow().strftime("%Y-%m-%dT%H:%MZ"),
+             "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip(),
+             "command": " ".join(["validation/fb_dpmfoam_compare.py"] + sys.argv[1:]),
+             "ours_run": os.path.relpath(a.ours, ROOT), "dpmfoam_run": os.path.relpath(a.dpmfoam, ROOT),
+             "window_s": [0.0, until], "coating_start_s": coat, "rfb_compare_exit": status}
+    with open(os.path.join(a.out, "stamp.json"), "w") as f:
+        json.dump(stamp, f, indent=1)
+    print("fb_dpmfoam_compare.py: report %s (rfb-compare exit %d: %s)" % (
+        os.path.join(a.out, "compare", "report.md"), status, "all hold" if status == 0 else "some metrics differ"))
+    if work:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
