@@ -22,6 +22,7 @@ asserts nothing; it checks that the runs, the writers and rfb-compare work end t
 
   validation/paper/coupled_compare.py [--end 3.3] [--factor 3] [--quick]"""
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -108,7 +109,9 @@ def main():
     for m in spread:
         if m["difference"] is None or m["tolerance"] is None:
             continue
-        tolerances[m["name"]] = max(a.factor * abs(m["difference"]), m["tolerance"])
+        value = max(a.factor * abs(m["difference"]), m["tolerance"])
+        if math.isfinite(value):  # else (too few samples for an error estimate) rfb-compare's own "auto"
+            tolerances[m["name"]] = value
     tol_file = os.path.join(out, "tolerances.json")
     with open(tol_file + ".tmp", "w") as f:
         json.dump(tolerances, f, indent=1)
