@@ -11,10 +11,17 @@ foreach(_tool "rfb-compare;rfbcoating.compare" "rfb-import;rfbcoating.importers"
 endforeach()
 
 # Unit tests of the package (tests/python): the format's round trip and bad inputs, the coating
-# statistics against hand values, the importers; rfb-compare through the build's wrapper.
+# statistics against hand values, the importers, the lattice of the initial beds, the turning
+# bed's load, the MPI launcher, the coupled run's numbers, the logged run of the checks;
+# rfb-compare through the build's wrapper.
 foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
               "rfbcoating_coating_statistics_match_hand_values;test_coating.py"
-              "rfb_import_dumps_and_mapped_csv_match_their_samples;test_importers.py")
+              "rfb_import_dumps_and_mapped_csv_match_their_samples;test_importers.py"
+              "rfbcoating_lattice_layers_and_closest_centres_match_all_pairs;test_lattice.py"
+              "rfbcoating_turning_bed_load_matches_hand_values;test_bed_load.py"
+              "rfbcoating_mpi_command_and_rank_counts;test_mpi.py"
+              "rfbcoating_coupled_case_numbers_by_name;test_runs.py"
+              "rfbcoating_logged_run_keeps_output_and_stops_on_failure;test_testing.py")
   list(GET _test 0 _name)
   list(GET _test 1 _file)
   add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/${_file})
@@ -23,5 +30,8 @@ add_test(NAME rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/test_compare.py --compare ${CMAKE_BINARY_DIR}/bin/rfb-compare)
 set_tests_properties(rfbcoating_results_round_trip_and_bad_inputs rfbcoating_coating_statistics_match_hand_values
                      rfb_import_dumps_and_mapped_csv_match_their_samples
+                     rfbcoating_lattice_layers_and_closest_centres_match_all_pairs
+                     rfbcoating_turning_bed_load_matches_hand_values rfbcoating_mpi_command_and_rank_counts
+                     rfbcoating_coupled_case_numbers_by_name rfbcoating_logged_run_keeps_output_and_stops_on_failure
                      rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2 PROPERTIES LABELS unit
                      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

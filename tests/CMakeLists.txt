@@ -82,7 +82,7 @@ if(TARGET rfbLiggghtsTests)
 endif()
 
 # The case drivers run the executables of the build that runs the tests (cases/common/driver_lib.sh),
-# drivers and tools its MPI launcher (tests/tools/mpi_launch.py).
+# drivers and tools its MPI launcher (python/rfbcoating/mpi.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
   set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_BIN=${CMAKE_BINARY_DIR}/bin RFB_MPIEXEC=${MPIEXEC_EXECUTABLE} PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

@@ -10,7 +10,7 @@ runs whose spun-up beds differ only by the random seed of their initial velociti
   2. inner bed radius, time mean of the 10th percentile of the particle radii (text dumps);
   3. Cv(t) of the coating mass: RMS of the relative difference over the common coating times;
   4. mean circulation time at the end, by the exact per-step statistic and by the paper's
-     estimator (100 tracked particles, cases/common/circulation.py).
+     estimator (100 tracked particles, rfbcoating.circulation).
 A statistic passes when |lab - rotating| <= --factor x |seed 2 - rotating| (default 3): the
 frames agree within the scatter that a different bed of the same statistics shows. Writes
 validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... with --quick).
@@ -26,10 +26,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "paper"))
-import paper_runs as pr  # noqa: E402
-import circulation  # noqa: E402  (cases/common, put on the path by paper_runs)
-from postprocess import read_dump  # noqa: E402
+from paper import paper_runs as pr
+from rfbcoating import circulation
+from rfbcoating.liggghts import read_dump
 
 
 def seed_bed(quick):

@@ -5,7 +5,7 @@ The particles of a LIGGGHTS dump of the spun-up bed (cases/rfb-dem) are frozen i
 annulus mesh of the coupled case; gas enters at r = R at u0 (below u_mf) radially inward. The
 inlet - outlet pressure drop minus the freeboard's Bernoulli part is compared with
     dP = 150 mu (1-e)^2/(e^3 d^2) u0 R ln(R/r_i) + 1.75 rho (1-e)/(e^3 d) u0^2 R^2 (1/r_i - 1/R),
-r_i and e from the dump (cases/rfb-dem/postprocess.py: analyse_bed: e is the bulk voidage,
+r_i and e from the dump (rfbcoating.bed.analyse_bed: e is the bulk voidage,
 the median of the interior 1 mm bins). Without --tolerance a study: it asserts nothing (exit 0
 whatever the ratio); with --tolerance it exits 1 when the ratio is off 1 by more. The ratio depends on the radial cell size against d and on the voidage method, since
 the bed's voidage is not uniform (looser at the distributor wall and at the free surface,
@@ -20,13 +20,11 @@ import shutil
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "tools"))
-from annulus_case import ROOT, make_annulus_case  # noqa: E402
-from logged_run import run  # noqa: E402
+from rfbcoating.bed import analyse_bed
+from rfbcoating.liggghts import read_dump
+from rfbcoating.testing import make_annulus_case, run_logged as run
 
-sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
-from postprocess import analyse_bed, read_dump  # noqa: E402
-
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 R, RHO, MU = 0.06, 1.205, 1.8e-5
 
 

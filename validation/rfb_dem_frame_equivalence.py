@@ -8,7 +8,7 @@ at the default 2.0 s spin-up; --spinup allows a shorter check; --runs compares e
 
 Pass criteria (tolerance TOL, default 0.02; the rotating run is the reference):
   1. inner bed radius: |r_lab - r_rot| / r_rot <= TOL, with r_in the radius where the solid
-     fraction first reaches half its plateau (postprocess.py);
+     fraction first reaches half its plateau (rfbcoating.bed);
   2. profile, bed core: the solid fraction in radial bands one particle diameter wide, from
      the wall inward, all of them inside [r_in + d, R] (4 bands for the 1.2 cm bed), max over
      the bands of |phi_lab - phi_rot| / phi_rot <= TOL;
@@ -17,7 +17,7 @@ Pass criteria (tolerance TOL, default 0.02; the rotating run is the reference):
      max_r |F_lab(r) - F_rot(r)| <= TOL (a shift of the free surface by 0.24 mm or a 2 %
      denser core already gives about 0.02).
 Solid fractions are computed by splitting each sphere's volume over the radial bins
-(postprocess.py, bins of d/8 here). Both runs must have been made with the same G, spin-up,
+(rfbcoating.bed, bins of d/8 here). Both runs must have been made with the same G, spin-up,
 depth and particle number. Exit status 0: pass; 1: a criterion failed (the numbers are
 printed); 2: a run failed or the inputs do not match.
 
@@ -37,12 +37,12 @@ import time
 
 import numpy as np
 
+from rfbcoating import params as paper_params
+from rfbcoating.bed import analyse_bed
+from rfbcoating.runs import read_run_info
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = os.path.join(ROOT, "cases", "rfb-dem")
-sys.path.insert(0, CASE)
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-import paper_params  # noqa: E402
-import postprocess  # noqa: E402
 
 
 def run_case(frame, args, run_dir):
@@ -75,7 +75,7 @@ def bands(bed, edges_out, depth):
 def compare(rot_dir, lab_dir, tol, fine_bin):
     p = paper_params.read()
     R, d = p["R"], p["d"]
-    infos = [postprocess.read_run_info(x) for x in (rot_dir, lab_dir)]
+    infos = [read_run_info(x) for x in (rot_dir, lab_dir)]
     for key in ("G", "spinup", "depth", "variant", "periodic"):
         if infos[0].get(key) != infos[1].get(key):
             print("frame equivalence: runs differ in %s: %s vs %s" % (key, infos[0].get(key), infos[1].get(key)))
@@ -85,8 +85,8 @@ def compare(rot_dir, lab_dir, tol, fine_bin):
               % (infos[0].get("frame"), infos[1].get("frame")))
         sys.exit(2)
     depth = float(infos[0]["depth"])
-    rot = postprocess.analyse_bed(os.path.join(rot_dir, "bed_spunup.dump"), depth, R, fine_bin)
-    lab = postprocess.analyse_bed(os.path.join(lab_dir, "bed_spunup.dump"), depth, R, fine_bin)
+    rot = analyse_bed(os.path.join(rot_dir, "bed_spunup.dump"), depth, R, fine_bin)
+    lab = analyse_bed(os.path.join(lab_dir, "bed_spunup.dump"), depth, R, fine_bin)
     if rot["N"] != lab["N"]:
         print("frame equivalence: particle numbers differ: %d vs %d" % (rot["N"], lab["N"]))
         sys.exit(2)

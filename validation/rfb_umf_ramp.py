@@ -31,12 +31,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from rfbcoating import params as paper_params  # noqa: E402
+from rfbcoating.bed import analyse_bed  # noqa: E402
+from rfbcoating.runs import read_coupled_case  # noqa: E402
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
-import paper_params  # noqa: E402
-from postprocess import analyse_bed  # noqa: E402
-from plot_coupled import read_case  # noqa: E402
 
 RHO_F, MU = 1.205, 1.8e-5  # air (paper Table 2), as in cases/common/rfb_cfd/constant/transportProperties
 
@@ -88,7 +87,7 @@ def first_dump(run):
 def analyse(run, a):
     v = paper_params.read()
     R, d, rho_p = v["R"], v["d"], v["rho"]
-    case = read_case(run)
+    case = read_coupled_case(run)
     u_end, omega, depth, r_f = (case[k] for k in ("superficialVelocity", "vesselOmega", "depth", "filterRadius"))
     bed = analyse_bed(first_dump(run), depth, R, 0.001)
     r_i, eps = bed["r_in"], 1.0 - bed["plateau"]

@@ -18,8 +18,7 @@ import json
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import paper_params  # noqa: E402
+from rfbcoating import params as paper_params
 
 
 def main():

@@ -20,27 +20,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 from rfbcoating import circulation  # noqa: E402
 from rfbcoating.liggghts import read_dump  # noqa: E402
 from rfbcoating.openfoam import read_field, read_pressure_drop  # noqa: E402
+from rfbcoating.bed_load import turning_bed  # noqa: E402
 from rfbcoating.params import read as paper_parameters  # noqa: E402
-from bed_load import turning_bed  # noqa: E402  (next to this script)
+from rfbcoating.runs import read_coupled_case  # noqa: E402
 
 R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius; voidage of a bubble cell
-
-
-def read_case(run):
-    """Numbers of the run from its couplingProperties (written by the case driver)."""
-    keys = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
-            "demTimeStep": None, "coatStart": 0.0, "sprayOn": 0.0, "clockOrigin": 0.0}
-    for line in open(os.path.join(run, "constant", "couplingProperties")):
-        words = line.split("//")[0].replace(";", " ").split()
-        if words and words[0] in keys and len(words) > 1:
-            try:
-                keys[words[0]] = float(words[1])
-            except ValueError:  # a vector entry of the same name (distributor/vesselOmega)
-                continue
-    missing = [k for k, value in keys.items() if value is None]
-    if missing:
-        sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
-    return keys
 
 
 def frame_rate(run):
@@ -51,7 +35,7 @@ def frame_rate(run):
 
 
 def turning_load(run, case, omega, since):
-    """Mean of cases/common/bed_load.turning_bed over the particle dumps from `since` (s of the
+    """Mean of rfbcoating.bed_load.turning_bed over the particle dumps from `since` (s of the
     coupled run) on: the fully fluidized drop of the bed as it turns, and its slip."""
     folder = os.path.join(run, "VTK-particles")
     if not os.path.isdir(folder):
@@ -149,7 +133,7 @@ def bubbling(run, case, lines):
 def paper_circulation(run, period):
     """The paper's estimator on the 100 tracked particles (rfbcoating.circulation)."""
     path = os.path.join(run, "VTK-particles", "tracked.txt")
-    case = read_case(run)
+    case = read_coupled_case(run)
     if not os.path.exists(path):
         return ["paper's circulation estimator: no VTK-particles/tracked.txt, skipped"]
     times, cms, _ = circulation.read_tracked(path, case["demTimeStep"])
@@ -186,11 +170,11 @@ def main():
     if os.path.exists(coating):
         with open(coating) as f:
             data = list(csv.DictReader(f))
-        spray_on = read_case(a.run)["sprayOn"]
+        spray_on = read_coupled_case(a.run)["sprayOn"]
         data = [r for r in data if float(r["time"]) >= spray_on - 1e-9]  # before it nothing is coated
         if not data:
-            lines.append(f"coating: the spray opens at t = {read_case(a.run)['coatStart']:g} s of the coupled run, "
-                         "after this run's end")
+            lines.append(f"coating: the spray opens at t = {read_coupled_case(a.run)['coatStart']:g} s of the "
+                         "coupled run, after this run's end")
         if data:
             fig, ax = plt.subplots(figsize=(7, 4))
             ax.plot([float(r["time"]) - spray_on for r in data], [float(r["Cv"]) for r in data])
@@ -201,7 +185,7 @@ def main():
             last = data[-1]
             period = 2 * math.pi / a.omega
             exact = float(last["meanCirculationTime"])
-            lines += [f"spray on from t = {read_case(a.run)['coatStart']:g} s of the coupled run; coating time "
+            lines += [f"spray on from t = {read_coupled_case(a.run)['coatStart']:g} s of the coupled run; coating time "
                       f"{float(last['time']) - spray_on:.4g} s",
                       f"final Cv {last['Cv']}", f"never coated {last['uncoatedFraction']}",
                       f"mean circulation time (every DEM step, every re-entry) {exact:.4g} s = "
@@ -212,10 +196,10 @@ def main():
     lines = [f"u0 {a.u0} m/s, omega {a.omega} rad/s",
              f"pressure drop, mean over the second half: {mean_late:.1f} Pa; fully fluidized {full:.1f} Pa "
              f"(ratio {mean_late / full:.3f})"] + lines
-    case = read_case(a.run)
+    case = read_coupled_case(a.run)
     load = turning_load(a.run, case, a.omega, 0.5 * t[-1])
     if load:
-        # the reference for the drop: what the bed as it turns needs (bed_load.py)
+        # the reference for the drop: what the bed as it turns needs (rfbcoating.bed_load)
         lines.insert(2, f"fully fluidized as the bed turns (dumps of the second half): {load['full']:.1f} Pa "
                         f"(drop ratio {mean_late / load['full']:.3f}); the bed runs {load['slip']:+.3f} m/s ahead of "
                         f"the vessel (at the vessel's rate its load is {load['at_vessel_rate']:.1f} Pa)")

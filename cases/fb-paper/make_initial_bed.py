@@ -19,15 +19,11 @@ import argparse
 import json
 import math
 import os
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
-import paper_params  # noqa: E402
-from make_initial_bed import add_lattice_arguments, layers_y, min_distance  # noqa: E402  (the RFB lattice helpers)
+from rfbcoating import params as paper_params
+from rfbcoating.lattice import add_lattice_arguments, layers_y, min_distance
 
 
 def main():

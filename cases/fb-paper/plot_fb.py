@@ -28,17 +28,13 @@ import json
 import math
 import os
 import re
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-import paper_params  # noqa: E402
-sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
-from postprocess import read_dump  # noqa: E402  (the LIGGGHTS text-dump reader of the RFB case)
+from rfbcoating import params as paper_params
+from rfbcoating.liggghts import read_dump
 
-import matplotlib  # noqa: E402
+import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 

@@ -16,15 +16,13 @@ import argparse
 import math
 import os
 import re
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-sys.path.insert(0, os.path.join(HERE, "..", "rfb-dem"))
-import paper_params  # noqa: E402
-from postprocess import read_dump, sphere_samples, read_run_info, loop_times  # noqa: E402
+from rfbcoating import params as paper_params
+from rfbcoating.bed import sphere_samples
+from rfbcoating.liggghts import loop_times, read_dump
+from rfbcoating.runs import read_run_info
 
 
 def z_profile(z, radius, top, width):

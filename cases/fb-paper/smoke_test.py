@@ -25,11 +25,10 @@ import subprocess
 import sys
 import tempfile
 
+from rfbcoating import mpi
+from rfbcoating import params as paper_params
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "tests", "tools"))
-sys.path.insert(0, os.path.join(HERE, "..", "common"))
-import mpi_launch  # noqa: E402
-import paper_params  # noqa: E402
 
 
 def main():
@@ -101,8 +100,8 @@ def main():
         if not coat:
             failures.append("no coating CSV rows")
         if a.np > 1:
-            mpi_launch.assert_ranks(log, a.np, os.path.join(run, "log.cfdDemFoam"))
-            mpi_launch.assert_ranks(screen, a.np, os.path.join(run, "screen.liggghts"))
+            mpi.assert_ranks(log, a.np, os.path.join(run, "log.cfdDemFoam"))
+            mpi.assert_ranks(screen, a.np, os.path.join(run, "screen.liggghts"))
         if a.window is not None:
             # the bed's weight on the distributor (box width x depth), from the particles themselves
             props = open(os.path.join(run, "constant", "couplingProperties")).read()

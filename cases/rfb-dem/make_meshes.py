@@ -21,8 +21,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
-import paper_params  # noqa: E402
+from rfbcoating import params as paper_params
 
 
 def write_stl(path, name, triangles):

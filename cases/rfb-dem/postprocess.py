@@ -15,11 +15,10 @@ import json
 import os
 import sys
 
-
 from rfbcoating import params as paper_params
-from rfbcoating.bed import analyse_bed, inner_radius, radial_profile, sphere_samples  # noqa: F401
-from rfbcoating.liggghts import loop_times, read_dump  # noqa: F401
-from rfbcoating.runs import read_fix_coating as read_coating, read_run_info  # noqa: F401
+from rfbcoating.bed import analyse_bed
+from rfbcoating.liggghts import loop_times
+from rfbcoating.runs import read_fix_coating as read_coating, read_run_info
 
 
 def plot_cv(coat, t0, png, title):

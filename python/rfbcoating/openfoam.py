@@ -56,14 +56,19 @@ def read_pressure_drop(path):
     return np.array(t), np.array(dp)
 
 
+def coupling_entries(run):
+    """(name, number) of every line of a run's constant/couplingProperties whose second word is a
+    number, in file order; other lines (vector entries, dictionaries, comments) are passed over."""
+    for line in open(os.path.join(run, "constant", "couplingProperties")):
+        words = line.split("//")[0].replace(";", " ").split()
+        if len(words) > 1:
+            try:
+                yield words[0], float(words[1])
+            except ValueError:
+                continue
+
+
 def coupling_value(run, key):
     """A number of a run's constant/couplingProperties (the first numeric entry of that name),
     or None."""
-    for line in open(os.path.join(run, "constant", "couplingProperties")):
-        words = line.split("//")[0].replace(";", " ").split()
-        if len(words) > 1 and words[0] == key:
-            try:
-                return float(words[1])
-            except ValueError:
-                continue
-    return None
+    return next((value for name, value in coupling_entries(run) if name == key), None)

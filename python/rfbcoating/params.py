@@ -46,3 +46,6 @@ def omega_for_G(G, params=None):
     return math.sqrt(G * p["g0"] / p["R"])
 
 
+if __name__ == "__main__":  # python3 -m rfbcoating.params: print them
+    for key, value in sorted(read().items()):
+        print("%-10s %.10g" % (key, value))

@@ -2,8 +2,9 @@
 LIGGGHTS fix spray/coating (liggghts-plugin/doc/fix_spray_coating.txt, `file` keyword) and the
 numbers of constant/couplingProperties."""
 import os
+import sys
 
-from .openfoam import coupling_value  # noqa: F401  (numbers of constant/couplingProperties)
+from .openfoam import coupling_entries, coupling_value  # noqa: F401  (numbers of constant/couplingProperties)
 from .results import read_table
 
 # The columns of the fix spray/coating CSV that the results use (and the stock fallback of
@@ -31,3 +32,23 @@ def read_fix_coating(path):
         return None
     cols = read_table(path, FIX_COATING_COLUMNS)
     return cols if len(cols["time"]) else None
+
+
+# The numbers of a coupled run's couplingProperties that its plots use: None = required,
+# else the default when the driver did not write it.
+COUPLED_CASE_NUMBERS = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,
+                        "demTimeStep": None, "coatStart": 0.0, "sprayOn": 0.0, "clockOrigin": 0.0}
+
+
+def read_coupled_case(run):
+    """COUPLED_CASE_NUMBERS of RUN/constant/couplingProperties (written by the coupled drivers) as
+    a dict of floats, the last numeric entry of each name; exits naming the file and the missing
+    names when a required one is absent."""
+    numbers = dict(COUPLED_CASE_NUMBERS)
+    for name, value in coupling_entries(run):
+        if name in numbers:
+            numbers[name] = value
+    missing = [k for k, value in numbers.items() if value is None]
+    if missing:
+        sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
+    return numbers

@@ -48,7 +48,7 @@ foreach(line IN LISTS _bad_cases)
   set_tests_properties(bad_input_${name} PROPERTIES LABELS integration)
 endforeach()
 
-# The tools launch MPI runs with the build's launcher (tests/tools/mpi_launch.py).
+# The tools launch MPI runs with the build's launcher (python/rfbcoating/mpi.py).
 get_property(_rfbTests DIRECTORY PROPERTY TESTS)
 foreach(_test IN LISTS _rfbTests)
   set_property(TEST ${_test} APPEND PROPERTY ENVIRONMENT RFB_MPIEXEC=${MPIEXEC_EXECUTABLE} PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

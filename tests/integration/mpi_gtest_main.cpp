@@ -3,7 +3,7 @@
 // only rank 0 writes a --gtest_output report, and the exit status is the worst over the ranks.
 // --expected-ranks=N (or RFB_EXPECTED_RANKS=N): the run fails unless MPI_COMM_WORLD has N
 // ranks, so that a launcher that started another number of ranks (or N serial copies) cannot
-// pass for an N-rank run; rank 0 prints "MPI_Comm_size = N" (tests/tools/mpi_launch.py reads it).
+// pass for an N-rank run; rank 0 prints "MPI_Comm_size = N" (python/rfbcoating/mpi.py reads it).
 #include <gtest/gtest.h>
 #include <mpi.h>
 

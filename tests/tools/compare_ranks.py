@@ -5,7 +5,7 @@ Runs a fixed-path input with np = 1 and np = 2 and compares the CSV time series 
 spray/coating fix: counts (residence C_m, entries, particles in the zone) exactly; masses and
 statistics to 1e-12 relative (their sums are taken in a different order). Each run must have
 used the ranks asked for (LIGGGHTS' "MPI processor grid" line; the launcher is the build's,
-tests/tools/mpi_launch.py)."""
+rfbcoating.mpi)."""
 import argparse
 import csv
 import os
@@ -13,7 +13,7 @@ import subprocess
 import sys
 import tempfile
 
-import mpi_launch
+from rfbcoating import mpi
 
 COMMON = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "cases", "common"))
 
@@ -23,13 +23,13 @@ EXACT = {"step", "entries", "inZone"}
 def run(binary, script, np, out):
     cmd = [binary, "-in", script, "-var", "inputs", os.path.dirname(script), "-var", "common", COMMON, "-var", "out", out,
            "-log", os.path.join(out, "log.liggghts"), "-screen", os.path.join(out, "screen.txt")]
-    result = subprocess.run(mpi_launch.command(cmd, np), cwd=out, capture_output=True, text=True, errors="replace",
+    result = subprocess.run(mpi.command(cmd, np), cwd=out, capture_output=True, text=True, errors="replace",
                             timeout=900)
     screen_path = os.path.join(out, "screen.txt")
     screen = open(screen_path, errors="replace").read() if os.path.exists(screen_path) else ""
     if result.returncode != 0:
         sys.exit(f"np = {np} failed ({result.returncode}):\n{screen[-2000:]}{result.stderr[-1000:]}")
-    mpi_launch.assert_ranks(screen, np, f"np = {np} ({screen_path})")
+    mpi.assert_ranks(screen, np, f"np = {np} ({screen_path})")
 
 
 def rows(path):

@@ -2,7 +2,7 @@
 """liggghts-rfb must behave exactly like /usr/bin/liggghts on a stock input (no style of ours).
 
 Runs both on the same input (serially, or on N ranks with the build's MPI launcher,
-tests/tools/mpi_launch.py), checks that each run used the N ranks asked for (LIGGGHTS' "MPI
+rfbcoating.mpi), checks that each run used the N ranks asked for (LIGGGHTS' "MPI
 processor grid" line) and compares their dumps byte for byte. Exit 0 when identical; 1 with the
 first differing line, or when a run failed or used another number of ranks."""
 import argparse
@@ -11,7 +11,7 @@ import subprocess
 import sys
 import tempfile
 
-import mpi_launch
+from rfbcoating import mpi
 
 COMMON = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "cases", "common"))
 
@@ -20,13 +20,13 @@ def run(binary, script, inputs, workdir, np):
     dump = os.path.join(workdir, "dump.txt")
     cmd = [binary, "-in", script, "-var", "inputs", inputs, "-var", "common", COMMON, "-var", "dump", dump,
            "-log", os.path.join(workdir, "log.liggghts"), "-screen", os.path.join(workdir, "screen.txt")]
-    result = subprocess.run(mpi_launch.command(cmd, np), cwd=workdir, timeout=600, capture_output=True, text=True,
+    result = subprocess.run(mpi.command(cmd, np), cwd=workdir, timeout=600, capture_output=True, text=True,
                             errors="replace")
     screen_path = os.path.join(workdir, "screen.txt")
     screen = open(screen_path, errors="replace").read() if os.path.exists(screen_path) else ""
     if result.returncode != 0:
         sys.exit(f"{binary} failed with exit code {result.returncode}:\n{screen[-2000:]}{result.stderr[-2000:]}")
-    mpi_launch.assert_ranks(screen, np, f"{binary} ({screen_path})")
+    mpi.assert_ranks(screen, np, f"{binary} ({screen_path})")
     with open(dump) as f:
         return f.read().splitlines()
 

@@ -37,13 +37,11 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-from foam_fields import read_field  # noqa: E402
-from logged_run import run  # noqa: E402
-import mpi_launch  # noqa: E402
+from rfbcoating import mpi
+from rfbcoating.openfoam import read_field
+from rfbcoating.testing import run_logged as run
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 RHO_GAS, G, RHO_P = 1.205, 9.81, 1373.0
 DRIFT = 0.002  # m/s, upflow: the inflow is set for this rise (a cell of 10 mm in 5 s)
@@ -168,7 +166,7 @@ def main():
                 f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
                         f"numberOfSubdomains {a.np};\nmethod simple;\ncoeffs {{ n (1 1 {a.np}); }}\n")
             run(["/usr/bin/decomposePar", "-case", case], env, os.path.join(case, "log.decomposePar"))
-            command = mpi_launch.command([solver, "-case", case, "-parallel"], a.np)
+            command = mpi.command([solver, "-case", case, "-parallel"], a.np)
         else:
             command = [solver, "-case", case]
         log = run(command, env, os.path.join(case, "log.cfdDemFoam"), timeout=600)
@@ -176,9 +174,9 @@ def main():
             run(["/usr/bin/reconstructPar", "-case", case, "-latestTime"], env,
                 os.path.join(case, "log.reconstructPar"))
         # both codes on the ranks asked for (OpenFOAM's header, LIGGGHTS' processor grid)
-        mpi_launch.assert_ranks(log, a.np, os.path.join(case, "log.cfdDemFoam"))
+        mpi.assert_ranks(log, a.np, os.path.join(case, "log.cfdDemFoam"))
         screen = os.path.join(case, "screen.liggghts")
-        mpi_launch.assert_ranks(open(screen, errors="replace").read(), a.np, screen)
+        mpi.assert_ranks(open(screen, errors="replace").read(), a.np, screen)
 
         # LIGGGHTS' side: the final dump (per particle) and the final thermo line (global)
         dump = open(os.path.join(case, "particles_final.txt")).read().splitlines()

@@ -21,12 +21,11 @@ import subprocess
 import sys
 import tempfile
 
+from rfbcoating import mpi
+from rfbcoating import params as paper_params
+from rfbcoating.bed_load import turning_bed
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-import mpi_launch  # noqa: E402
-import paper_params  # noqa: E402
-from bed_load import turning_bed  # noqa: E402
 
 
 def run(command, log):
@@ -93,8 +92,8 @@ def main():
         elif (min(radii) < 0.02 - 0.001 - 1e-4 or max(radii) > 0.06 + 0.001 + 1e-4):
             failures.append(f"particles outside the vessel: r from {min(radii)} to {max(radii)}")
         if a.np > 1:
-            mpi_launch.assert_ranks(log, a.np, os.path.join(cfd, "log.cfdDemFoam"))
-            mpi_launch.assert_ranks(screen, a.np, os.path.join(cfd, "screen.liggghts"))
+            mpi.assert_ranks(log, a.np, os.path.join(cfd, "log.cfdDemFoam"))
+            mpi.assert_ranks(screen, a.np, os.path.join(cfd, "screen.liggghts"))
         if a.window is not None:
             failures += physics(cfd, dumpDir, dumps, a)
         print(progress[-1])

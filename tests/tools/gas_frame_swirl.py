@@ -22,11 +22,9 @@ import shutil
 import sys
 import tempfile
 
-from annulus_case import ROOT, make_annulus_case
-from logged_run import run
+from rfbcoating.openfoam import read_field
+from rfbcoating.testing import make_annulus_case, run_logged as run
 
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-from foam_fields import read_field  # noqa: E402
 R, R_F, DEPTH, U0, OMEGA = 0.06, 0.02, 0.006, 5.0, 40.43513323831146
 
 

@@ -33,12 +33,9 @@ import shutil
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "cases", "common"))
-from foam_fields import read_field  # noqa: E402
-from logged_run import run  # noqa: E402
-import mpi_launch  # noqa: E402
+from rfbcoating import mpi
+from rfbcoating.openfoam import read_field
+from rfbcoating.testing import run_logged as run
 
 D, RHO, MU, U0 = 2e-3, 1.205, 1.8e-5, 0.3
 CELL, PER_LAYER, AREA = 0.005, 16, 0.02 * 0.02
@@ -161,11 +158,11 @@ def main():
                         f"numberOfSubdomains {args.np};\nmethod simple;\n"
                         f"coeffs {{ n (1 1 {args.np}); }}\n")
             run(["/usr/bin/decomposePar", "-case", case], env, os.path.join(case, "log.decomposePar"))
-            command = mpi_launch.command([solver, "-case", case, "-parallel"], args.np)
+            command = mpi.command([solver, "-case", case, "-parallel"], args.np)
         else:
             command = [solver, "-case", case]
         log = run(command, env, os.path.join(case, "log.cfdDemFoam"))
-        mpi_launch.assert_ranks(log, args.np, os.path.join(case, "log.cfdDemFoam"))
+        mpi.assert_ranks(log, args.np, os.path.join(case, "log.cfdDemFoam"))
         rows = [l.split() for l in open(os.path.join(case, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
         dp = float(rows[-1][1])
         if args.np > 1:

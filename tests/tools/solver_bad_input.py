@@ -3,7 +3,7 @@
 the offending entry and value, for each bad couplingProperties value (on the packed-bed case);
 for a dictionary entry the error must also name the file (couplingProperties, with its line).
 Not dictionary entries: the reason when a cell is overfilled with particles, the rank count
-when started on 2 ranks without -parallel (the build's MPI launcher, tests/tools/mpi_launch.py),
+when started on 2 ranks without -parallel (the build's MPI launcher, rfbcoating.mpi),
 and the file when the frozen particles cannot be read."""
 import argparse
 import os
@@ -12,7 +12,7 @@ import subprocess
 import sys
 import tempfile
 
-import mpi_launch
+from rfbcoating import mpi
 
 CASES = {
     "model": ("model           A;", "model           C;", "model C is unknown; valid: A B"),
@@ -83,7 +83,7 @@ def main():
         subprocess.run([a.blockmesh, "-case", case], env=env, capture_output=True, check=True)
         try:
             command = [os.path.abspath(a.solver), "-case", case]
-            r = subprocess.run(mpi_launch.command(command, 2) if a.entry == "noParallel" else command, env=env,
+            r = subprocess.run(mpi.command(command, 2) if a.entry == "noParallel" else command, env=env,
                                capture_output=True, text=True, errors="replace", timeout=120)
         except subprocess.TimeoutExpired:
             sys.exit("cfdDemFoam hung")

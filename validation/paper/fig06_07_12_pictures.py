@@ -21,8 +21,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import paper_runs as pr  # noqa: E402
-from foam_fields import read_field  # noqa: E402
-from postprocess import read_dump  # noqa: E402
+from rfbcoating.liggghts import read_dump  # noqa: E402
+from rfbcoating.openfoam import read_field  # noqa: E402
 
 BUBBLE = 0.8
 

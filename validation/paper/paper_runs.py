@@ -15,13 +15,12 @@ import sys
 
 import numpy as np
 
+from rfbcoating import circulation
+from rfbcoating.liggghts import read_dump
+from rfbcoating.openfoam import coupling_value, read_field
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "cases", "common"))
-sys.path.insert(0, os.path.join(ROOT, "cases", "rfb-dem"))
-import circulation  # noqa: E402
-import paper_params  # noqa: E402
-from postprocess import read_dump  # noqa: E402
 
 # Nakamura, Iwasaki & Watano (2006): mean circulation times of the text and Fig. 11/13
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
@@ -89,15 +88,10 @@ def coating(folder):
 
 
 def case_value(folder, key, default=None):
-    path = os.path.join(folder, "constant", "couplingProperties")
-    for line in open(path):
-        words = line.split("//")[0].replace(";", " ").split()
-        if len(words) > 1 and words[0] == key:
-            try:
-                return float(words[1])
-            except ValueError:  # a vector entry of the same name (distributor/vesselOmega)
-                continue
-    return default
+    """A number of the run's constant/couplingProperties (the first numeric entry of that name),
+    default when there is none."""
+    value = coupling_value(folder, key)
+    return default if value is None else value
 
 
 def period(folder):
@@ -134,7 +128,6 @@ def operating_point(folder, t_from=0.5):
     the largest share of the particles within 5 mm of the bag filter over the dumps, and the mean
     share of bubble cells (eps > 0.8) in the settled bed region r > 0.048 m over the write times."""
     import re
-    from foam_fields import read_field
     omega = case_value(folder, "vesselOmega")
     weight = 0.6 * (1373 - 1.205) * omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2
     rows = [l.split() for l in open(os.path.join(folder, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]

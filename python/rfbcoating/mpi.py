@@ -4,7 +4,7 @@ ctest gives every test RFB_MPIEXEC = CMake's MPIEXEC_EXECUTABLE (the loops at th
 tests/CMakeLists.txt and openfoam-solver/CMakeLists.txt); outside ctest the launcher is
 "mpirun" on PATH. The case drivers do the same in bash (cases/common/driver_lib.sh).
 
-API (import it from a tool in tests/tools: `import mpi_launch`):
+API (`from rfbcoating import mpi`; used by tests/tools and cases/fb-paper/smoke_test.py):
   launcher() -> str
       $RFB_MPIEXEC, else "mpirun".
   command(argv, n) -> list

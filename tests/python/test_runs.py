@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""rfbcoating.runs.read_coupled_case and rfbcoating.openfoam.coupling_value on a
+couplingProperties of the coupled drivers' shape: numbers by name (vector entries of the same
+name passed over), the defaults of the optional ones, the missing required ones named."""
+import os
+import tempfile
+import unittest
+
+from rfbcoating.openfoam import coupling_value
+from rfbcoating.runs import read_coupled_case
+
+PROPERTIES = """FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
+frame           { omega (0 40.4 0); origin (0 0 0); }
+distributor
+{
+    superficialVelocity 4.3388;   // m/s
+    vesselOmega         (0 40.4 0); // rad/s, for swirl vessel in either frame
+}
+liggghtsCoeffs
+{
+    demTimeStep         1.5e-05;   // s
+    variables
+    {
+        depth           0.006;
+        filterRadius    0.02;   // m
+        vesselOmega     40.4;    // rad/s
+        coatStart       0.3;
+%s    }
+}
+"""
+
+
+def run_folder(tmp, extra=""):
+    os.makedirs(os.path.join(tmp, "constant"), exist_ok=True)
+    with open(os.path.join(tmp, "constant", "couplingProperties"), "w") as f:
+        f.write(PROPERTIES % extra)
+    return tmp
+
+
+class CoupledCase(unittest.TestCase):
+    def test_numbers_and_defaults(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            case = read_coupled_case(run_folder(tmp))
+        self.assertEqual(case, {"superficialVelocity": 4.3388, "vesselOmega": 40.4, "depth": 0.006,
+                                "filterRadius": 0.02, "demTimeStep": 1.5e-05, "coatStart": 0.3,
+                                "sprayOn": 0.0, "clockOrigin": 0.0})
+
+    def test_the_last_entry_of_a_name_counts(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = run_folder(tmp, "        depth           0.012;\n")
+            self.assertEqual(read_coupled_case(run)["depth"], 0.012)
+            self.assertEqual(coupling_value(run, "depth"), 0.006)  # the first
+            self.assertIsNone(coupling_value(run, "sprayOn"))
+
+    def test_a_missing_number_is_named(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = run_folder(tmp)
+            path = os.path.join(run, "constant", "couplingProperties")
+            with open(path) as f:
+                text = f.read().replace("filterRadius", "filterRadiusX").replace("demTimeStep", "dt")
+            with open(path, "w") as f:
+                f.write(text)
+            with self.assertRaises(SystemExit) as stop:
+                read_coupled_case(run)
+        self.assertIn("no filterRadius, demTimeStep", str(stop.exception))
+
+
+if __name__ == "__main__":
+    unittest.main()
