@@ -66,7 +66,7 @@ def main():
         if sh([os.path.join(ROOT, "cases", "fb-paper", "Allrun"), "--reduced", "--ramp", "0", "--coat-start", "0",
                "--dump-every", "100", "--end", "0.006", "--run-dir", a.ours], env=env()) != 0:
             sys.exit("fb_dpmfoam_compare.py: our quick run failed")
-        if sh([os.path.join(CASE, "Allrun"), "--end", "0.006", "--sample", "5", "--run-dir", a.dpmfoam,
+        if sh([os.path.join(CASE, "Allrun"), "--end", "0.006", "--write", "0.006", "--sample", "5", "--run-dir", a.dpmfoam,
                 "--coat-start", "0", "--no-post"],
               env=env()) != 0:
             sys.exit("fb_dpmfoam_compare.py: the DPMFoam quick run failed")

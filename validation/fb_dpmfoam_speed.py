@@ -62,7 +62,7 @@ def main():
                        "--np", str(np_), "--run-dir", d]
                 log = os.path.join(d, "log.cfdDemFoam")
             else:
-                cmd = [os.path.join(ROOT, "cases", "fb-dpmfoam", "Allrun"), "--end", str(a.end), "--np", str(np_),
+                cmd = [os.path.join(ROOT, "cases", "fb-dpmfoam", "Allrun"), "--end", str(a.end), "--write", str(a.end), "--np", str(np_),
                        "--run-dir", d, "--no-post"]
                 log = os.path.join(d, "progress-0.txt")
             before = others()

@@ -39,7 +39,7 @@ def main():
     run = os.path.join(work, "run")
     end = a.steps * 1.5e-4
     cmd = [os.path.join(HERE, "Allrun"), "--end", "%.6g" % end, "--np", str(a.np), "--run-dir", run,
-           "--coat-start", "0", "--sample", "5"]
+           "--coat-start", "0", "--sample", "5", "--write", "%.6g" % end]
     print(" ".join(cmd), flush=True)
     r = subprocess.run(cmd)
     if r.returncode != 0:
