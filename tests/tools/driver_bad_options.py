@@ -13,6 +13,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RFB = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
 FB = os.path.join(ROOT, "cases", "fb-paper", "Allrun")
 DEM = os.path.join(ROOT, "cases", "rfb-dem", "Allrun")
+DPM = os.path.join(ROOT, "cases", "fb-dpmfoam", "Allrun")
 CASES = [
     (RFB, ["--swirl", "spin"], "--swirl must be none, vessel or slip, got 'spin'"),
     (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab or frame, got 'wall'"),
@@ -25,6 +26,8 @@ CASES = [
     (RFB, ["--fluid-velocity", "nodal"], "--fluid-velocity must be cell or interpolated, got 'nodal'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
+    (DPM, ["--end", "x"], "option --end: 'x' is not a non-negative number"),
+    (DPM, ["--bogus"], "unknown option '--bogus' (see --help)"),
     # the MPI launcher is $RFB_MPIEXEC (cases/common/driver_lib.sh): a missing one is named
     (RFB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
     (FB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
