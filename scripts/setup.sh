@@ -43,3 +43,8 @@ echo "setup: rfbcoating (python/) for /usr/bin/python3 through $SITE/rfbcoating.
 JOBS=$(nproc 2>/dev/null || echo 2)
 cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$BUILD" -j "$JOBS"
+# the build the case drivers and validation scripts run when RFB_BIN is not set
+# (cases/common/build_dir.sh, rfbcoating.runs.build_bin): the one set up last
+BUILD_ABS=$(cd "$BUILD" && pwd)
+echo "$BUILD_ABS" > "$ROOT/.rfb-build-dir.tmp" && mv "$ROOT/.rfb-build-dir.tmp" "$ROOT/.rfb-build-dir"
+echo "setup: the case drivers run the executables of $BUILD_ABS/bin (recorded in .rfb-build-dir; RFB_BIN overrides)"

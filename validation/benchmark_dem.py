@@ -22,6 +22,8 @@ import subprocess
 import sys
 import tempfile
 
+from rfbcoating.runs import build_bin
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 COMMON = os.path.join(ROOT, "cases", "common")
 CASE = os.path.join(ROOT, "cases", "rfb-dem")
@@ -105,7 +107,7 @@ def main():
     a = p.parse_args()
     if not os.path.isfile(a.restart):
         sys.exit(f"{a.restart} not found: run cases/rfb-dem/Allrun --full --coat 0 first")
-    ours = os.path.join(ROOT, "build", "bin", "liggghts-rfb")
+    ours = os.path.join(build_bin(), "liggghts-rfb")
     configs = a.configs.split(",")
     ranks = [int(n) for n in a.np.split(",")]
     times = {(c, n): [] for c in configs for n in ranks}

@@ -27,6 +27,8 @@ import sys
 
 import matplotlib
 
+from rfbcoating.runs import build_bin
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -138,7 +140,7 @@ def main():
     ap.add_argument("--out", default=None, help="output folder (default: %s, or build/validation/"
                     "dem_benchmarks with --quick)" % os.path.relpath(RESULTS, ROOT))
     args = ap.parse_args()
-    tests = args.tests or os.path.join(os.environ.get("RFB_BIN", os.path.join(ROOT, "build", "bin")), "rfbLiggghtsTests")
+    tests = args.tests or os.path.join(build_bin(), "rfbLiggghtsTests")
     if not os.access(tests, os.X_OK):
         ap.error("no executable %s (build the target rfbLiggghtsTests, or give --tests)" % tests)
     out = os.path.abspath(args.out or (os.path.join(os.path.dirname(os.path.dirname(tests)), "validation", "dem_benchmarks")

@@ -21,6 +21,8 @@ import subprocess
 import sys
 import tempfile
 
+from rfbcoating.runs import build_bin
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = os.path.join(ROOT, "cases", "fb-dpmfoam")
 PY = "/usr/bin/python3"
@@ -84,7 +86,7 @@ def main():
         if sh([PY, os.path.join(CASE, "post.py"), run] + flag + ["--coat-start", repr(coat), "--until", repr(until),
               "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name)], env=env(), stdout=subprocess.DEVNULL) != 0:
             sys.exit("fb_dpmfoam_compare.py: post.py failed on %s" % run)
-    status = sh([os.path.join(ROOT, "build", "bin", "rfb-compare"), os.path.join(a.out, "ours"), os.path.join(a.out, "dpmfoam"),
+    status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"), os.path.join(a.out, "dpmfoam"),
                  "--out", os.path.join(a.out, "compare")], env=env())
     if status not in (0, 1):
         sys.exit("fb_dpmfoam_compare.py: rfb-compare failed (%d)" % status)

@@ -6,7 +6,7 @@
 # package, whatever an installed rfbcoating.pth points at), the option checks every driver uses, and the
 # run helpers (mpi_launch, run_logged, check_ranks, run_cfd_dem_foam).
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-BIN="${RFB_BIN:-$ROOT/build/bin}"
+source "$(dirname "${BASH_SOURCE[0]}")/build_dir.sh"  # BIN: $RFB_BIN, else the last scripts/setup.sh build
 PYTHON="${PYTHON:-/usr/bin/python3}"
 MPIEXEC="${RFB_MPIEXEC:-mpirun}"
 export WM_PROJECT_DIR=/usr/share/openfoam

@@ -7,6 +7,22 @@ import sys
 from .openfoam import coupling_entries, coupling_value  # noqa: F401  (numbers of constant/couplingProperties)
 from .results import read_table
 
+REPOSITORY = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+def build_bin():
+    """The folder of the executables to run: $RFB_BIN when set (ctest sets it to its own build's
+    bin/), else the bin/ of the build that scripts/setup.sh [DIR] made last (.rfb-build-dir in the
+    repository; the drivers' cases/common/build_dir.sh reads the same). Exits with a message
+    when there is neither."""
+    if os.environ.get("RFB_BIN"):
+        return os.environ["RFB_BIN"]
+    marker = os.path.join(REPOSITORY, ".rfb-build-dir")
+    if os.path.exists(marker):
+        return os.path.join(open(marker).read().strip(), "bin")
+    sys.exit(f"no build to run: run scripts/setup.sh [DIR] first (it records DIR in {marker}), or set RFB_BIN=DIR/bin")
+
+
 # The columns of the fix spray/coating CSV that the results use (and the stock fallback of
 # cases/rfb-dem writes too).
 FIX_COATING_COLUMNS = ("step", "time", "meanCoating", "stdCoating", "Cv", "uncoatedFraction")

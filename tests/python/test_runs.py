@@ -7,6 +7,7 @@ import tempfile
 import unittest
 
 from rfbcoating.openfoam import coupling_value
+from rfbcoating import runs
 from rfbcoating.runs import read_coupled_case
 
 PROPERTIES = """FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
@@ -63,6 +64,38 @@ class CoupledCase(unittest.TestCase):
             with self.assertRaises(SystemExit) as stop:
                 read_coupled_case(run)
         self.assertIn("no filterRadius, demTimeStep", str(stop.exception))
+
+
+
+
+class BuildBin(unittest.TestCase):
+    """rfbcoating.runs.build_bin: $RFB_BIN first, else the folder of .rfb-build-dir, else an exit."""
+
+    def setUp(self):
+        self.saved = (os.environ.pop("RFB_BIN", None), runs.REPOSITORY)
+        self.tmp = tempfile.TemporaryDirectory()
+        runs.REPOSITORY = self.tmp.name
+
+    def tearDown(self):
+        if self.saved[0] is not None:
+            os.environ["RFB_BIN"] = self.saved[0]
+        runs.REPOSITORY = self.saved[1]
+        self.tmp.cleanup()
+
+    def test_rfb_bin_wins(self):
+        os.environ["RFB_BIN"] = "/some/build/bin"
+        self.assertEqual(runs.build_bin(), "/some/build/bin")
+        del os.environ["RFB_BIN"]
+
+    def test_marker_of_the_last_setup(self):
+        with open(os.path.join(self.tmp.name, ".rfb-build-dir"), "w") as f:
+            f.write("/elsewhere/b2\n")
+        self.assertEqual(runs.build_bin(), "/elsewhere/b2/bin")
+
+    def test_no_build_exits_with_the_remedy(self):
+        with self.assertRaises(SystemExit) as e:
+            runs.build_bin()
+        self.assertIn("scripts/setup.sh", str(e.exception.code))
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ import numpy as np
 
 import paper_runs as pr
 from rfbcoating import results
+from rfbcoating.runs import build_bin
 
 TIMED = ("coating", "particles_cm", "pressure_drop", "bed_height")
 
@@ -74,7 +75,7 @@ def results_cut(run, end, out):
 
 def rfb_compare(a, b, out, tolerances=None):
     """rfb-compare A B --out OUT [--tolerances FILE]: (exit status, metrics of metrics.json)."""
-    command = [os.path.join(os.environ.get("RFB_BIN", os.path.join(pr.ROOT, "build", "bin")), "rfb-compare"),
+    command = [os.path.join(build_bin(), "rfb-compare"),
                a, b, "--out", out] + (["--tolerances", tolerances] if tolerances else [])
     print("coupled_compare: " + " ".join(command), flush=True)
     status = subprocess.run(command).returncode
