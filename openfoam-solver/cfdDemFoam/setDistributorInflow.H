@@ -110,8 +110,8 @@ auto setDistributorInflow = [&]()
         // a slip wall turning with the vessel: the gas's tangential velocity relative to the wall
         // is continued from the cell next to the face, u_face = u_cell + w x (r_face - r_cell)
         // with w the wall's rate in the solved frame (0 in the rotating frame), so that both
-        // frames see the same flow (without the w term the lab-frame bed ran 0.04 m/s further
-        // ahead of the vessel and its drop was 2.5 % higher: docs/verification-coupling.md)
+        // frames see the same condition (copying u_cell in either frame made them differ by
+        // w x (r_face - r_cell), 2 % of the wall speed: docs/design.md#bag-filter-and-distributor)
         const fvPatch& patch = mesh.boundary()[distributorPatch];
         const vectorField slip
         (
