@@ -5,13 +5,30 @@ the RFB annulus.
 The annulus case is the template cases/common/rfb_cfd (0/, system/, transportProperties) with
 the check's own couplingProperties and controlDict, meshed by cases/common/rfb_mesh.py and
 blockMesh. The template and the mesher are those of the tree holding this package."""
+import contextlib
 import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 ANNULUS_TEMPLATE = os.path.join(ROOT, "cases", "common", "rfb_cfd")
+
+
+@contextlib.contextmanager
+def work_folder(keep, prefix):
+    """The folder a check runs in: `keep` (made if missing, always kept) or a new temporary one,
+    removed when the check passes and kept, with its path printed, when it fails or stops."""
+    work = keep or tempfile.mkdtemp(prefix=prefix)
+    os.makedirs(work, exist_ok=True)
+    try:
+        yield work
+    except BaseException:
+        print(f"(the run is kept in {work})", file=sys.stderr)
+        raise
+    if not keep:
+        shutil.rmtree(work, ignore_errors=True)
 
 
 def run_logged(command, env, log, timeout=900):

@@ -33,13 +33,11 @@ import math
 import os
 import re
 import shutil
-import subprocess
 import sys
-import tempfile
 
 from rfbcoating import mpi
 from rfbcoating.openfoam import read_field
-from rfbcoating.testing import run_logged as run
+from rfbcoating.testing import run_logged as run, work_folder
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
@@ -142,9 +140,8 @@ def main():
     s = SCENARIOS[a.scenario]
     mu = s["mu"]
     env = dict(os.environ, WM_PROJECT_DIR=a.project_dir)
-    work = a.keep or tempfile.mkdtemp(prefix="single-particle-")
     failures = []
-    try:
+    with work_folder(a.keep, "single-particle-") as work:
         case = os.path.join(work, "case")
         shutil.rmtree(case, ignore_errors=True)
         d0 = s["particles"][0][3]
@@ -283,15 +280,8 @@ def main():
                 if error > FORCE_TOL:
                     failures.append(f"particle {int(q['id'])} (d {d:g} m): force {got!r} N, law {expected!r} N")
         if failures:
-            a.keep = a.keep or work
-            sys.exit(f"single-particle coupling test failed (kept in {work}):\n  " + "\n  ".join(failures))
+            sys.exit("single-particle coupling test failed:\n  " + "\n  ".join(failures))
         print("passed")
-    except BaseException:
-        a.keep = a.keep or work
-        raise
-    finally:
-        if not a.keep:
-            shutil.rmtree(work, ignore_errors=True)
 
 
 # Tolerances, from the measured values (see the test's output and docs/verification-coupling.md)

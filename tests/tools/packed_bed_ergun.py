@@ -31,11 +31,10 @@ import math
 import os
 import shutil
 import sys
-import tempfile
 
 from rfbcoating import mpi
 from rfbcoating.openfoam import read_field
-from rfbcoating.testing import run_logged as run
+from rfbcoating.testing import run_logged as run, work_folder
 
 D, RHO, MU, U0 = 2e-3, 1.205, 1.8e-5, 0.3
 CELL, PER_LAYER, AREA = 0.005, 16, 0.02 * 0.02
@@ -111,8 +110,7 @@ def main():
         parser.error("--restart-from builds the uniform bed only")
     env = dict(os.environ, WM_PROJECT_DIR=args.project_dir)
     centres, eps_layers = lattice(args.bed)
-    work = args.keep or tempfile.mkdtemp(prefix="packed-bed-")
-    try:
+    with work_folder(args.keep, "packed-bed-") as work:
         case = os.path.join(work, "case")
         shutil.rmtree(case, ignore_errors=True)
         shutil.copytree(args.case, case)
@@ -230,15 +228,8 @@ def main():
         if not (0 <= volume_error <= 1e-12) or not (imbalance <= 1e-12):
             failures.append(f"conservation broken: solid volume error {volume_error}, exchange imbalance {imbalance}")
         if failures:
-            args.keep = args.keep or work
-            sys.exit(f"packed-bed test failed (kept in {work}):\n  " + "\n  ".join(failures))
+            sys.exit("packed-bed test failed:\n  " + "\n  ".join(failures))
         print("passed")
-    except BaseException:
-        args.keep = args.keep or work
-        raise
-    finally:
-        if not args.keep:
-            shutil.rmtree(work, ignore_errors=True)
 
 
 def latest_time(case):

@@ -32,6 +32,8 @@ CASES = {
                              "direction (0 0 0) has zero length"),
     "vesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl vessel; }",
                     "swirl vessel needs the vessel's rate: give vesselOmega"),
+    "slipVesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl slip; }",
+                        "swirl slip needs the vessel's rate: give vesselOmega"),
     # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound
     "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
     # not a dictionary entry: mpirun -np 2 without -parallel
