@@ -332,6 +332,17 @@ struct SweepResult {
            referenceSpin = 0;
 };
 
+// The tolerances of both oblique benchmarks (measured values in the tests' comments, ~1.3-2x).
+void expectObliqueWithinTolerances(const SweepResult& r)
+{
+    EXPECT_LT(r.slidingBeta, 0.01);
+    EXPECT_LT(r.slidingSpin, 0.02);
+    EXPECT_LT(r.stickingBeta, 0.01);
+    EXPECT_LT(r.stickingClosedForm, 0.012);
+    EXPECT_LT(r.referenceBeta, 0.02);
+    EXPECT_LT(r.referenceSpin, 0.02);
+}
+
 SweepResult incidenceSweep(bool wall, const std::vector<double>& angles, double speed, const char* csvName)
 {
     const Law law = paperLaw();
@@ -403,12 +414,7 @@ TEST(ContactLaw, oblique_sphere_wall_impact_matches_walton_sliding_and_sticking_
     // not resolved by a step); sticking |beta - reference| 0.0032 (0.0046), |beta - closed form|
     // 0.0056 (0.0068): the shear spring starts with a full step of slip, an O(dt) error;
     // all angles |beta - reference| 0.004 (0.0079), spin 0.98 % (1.0 %). Tolerances ~1.5-2x.
-    EXPECT_LT(r.slidingBeta, 0.01);
-    EXPECT_LT(r.slidingSpin, 0.02);
-    EXPECT_LT(r.stickingBeta, 0.01);
-    EXPECT_LT(r.stickingClosedForm, 0.012);
-    EXPECT_LT(r.referenceBeta, 0.02);
-    EXPECT_LT(r.referenceSpin, 0.02);
+    expectObliqueWithinTolerances(r);
 }
 
 TEST(ContactLaw, oblique_impact_of_equal_spheres_matches_walton_sliding_and_sticking_references)
@@ -423,10 +429,5 @@ TEST(ContactLaw, oblique_impact_of_equal_spheres_matches_walton_sliding_and_stic
     // spin 0.21 %; sticking |beta - reference| 0.0045 (0.0068), |beta - closed form| 0.0035
     // (0.0061); all angles |beta - reference| 0.0081 (0.015, at 52.5 deg where beta drops
     // steeply), spin 1.2 % (1.2 %). Tolerances ~1.3-2x.
-    EXPECT_LT(r.slidingBeta, 0.01);
-    EXPECT_LT(r.slidingSpin, 0.02);
-    EXPECT_LT(r.stickingBeta, 0.01);
-    EXPECT_LT(r.stickingClosedForm, 0.012);
-    EXPECT_LT(r.referenceBeta, 0.02);
-    EXPECT_LT(r.referenceSpin, 0.02);
+    expectObliqueWithinTolerances(r);
 }
