@@ -10,7 +10,8 @@ add_library(rfbCoupling STATIC
   MinimumFluidization.cpp
   BedExpansion.cpp
   ParticleRouter.cpp
-  MomentumExchange.cpp)
+  MomentumExchange.cpp
+  SeriesFile.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI is not an engine: the router moves particle records between ranks.
 target_link_libraries(rfbCoupling PUBLIC MPI::MPI_CXX)

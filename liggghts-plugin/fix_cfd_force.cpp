@@ -6,6 +6,7 @@
 #include <string>
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix_property_atom.h"
 #include "modify.h"
@@ -14,7 +15,12 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg), property_(nullptr)
+namespace {
+constexpr double kRestartTag = 4711.0;
+}
+
+FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), property_(nullptr), restored_(false)
 {
   if (narg != 3)
     error->all(FLERR, "Illegal fix cfd/force command: it takes no keyword (usage: fix ID group cfd/force)");
@@ -34,18 +40,24 @@ FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg
   peratom_flag = 1;
   size_peratom_cols = 3;
   peratom_freq = 1;
+  restart_global = 1;
 }
 
 void FixCfdForce::post_create()
 {
-  property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0}, false, style);
+  // Kept in restart files: a coupled run continued from a checkpoint (cfdDemFoam writes the
+  // LIGGGHTS restart with the gas fields) applies over its first DEM steps the forces the gas
+  // set last, as the run that wrote it would have. A bed without them starts with zero.
+  // Columns: the force the solver set (applied from the next step on), the force added at the
+  // last step (in atom->f when a restart was written).
+  property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, true, style);
 }
 
 int FixCfdForce::setmask() { return POST_FORCE; }
 
 void FixCfdForce::init()
 {
-  property_ = rfb::findPerAtomStore(modify, propertyId_, 3, style);
+  property_ = rfb::findPerAtomStore(modify, propertyId_, 6, style);
   if (!property_) error->all(FLERR, ("Fix cfd/force: its per-particle store (fix " + propertyId_ + ") was deleted").c_str());
 }
 
@@ -55,19 +67,49 @@ double **FixCfdForce::forces()
   return array_atom;
 }
 
-void FixCfdForce::setup(int vflag) { post_force(vflag); }
+// The set-up of the first run after a restart recomputes atom->f, which restart files do not
+// keep; the first half-step of velocity Verlet then uses it. The run that wrote the restart had
+// in atom->f the force of its last step, not the one the solver set after it: adding that one
+// here continues the run as if it had not stopped (bit for bit where nothing else differs).
+void FixCfdForce::setup(int)
+{
+  add(restored_ ? 3 : 0);
+  restored_ = false;
+}
 
-void FixCfdForce::post_force(int)
+void FixCfdForce::post_force(int) { add(0); }
+
+void FixCfdForce::add(int column)
 {
   double **force = forces();
   double **f = atom->f;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
-      f[i][0] += force[i][0];
-      f[i][1] += force[i][1];
-      f[i][2] += force[i][2];
+      for (int k = 0; k < 3; k++) {
+        f[i][k] += force[i][column + k];
+        force[i][3 + k] = force[i][column + k];
+      }
     }
+}
+
+void FixCfdForce::write_restart(FILE *fp)
+{
+  // one tag, so that a restart knows this fix held its forces (restart() sets restored_)
+  if (comm->me == 0) {
+    const double record[2] = {1.0, kRestartTag};
+    const int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(record, sizeof(double), 2, fp);
+  }
+}
+
+void FixCfdForce::restart(char *buf)
+{
+  const double *record = reinterpret_cast<double *>(buf);
+  if (static_cast<int>(record[0]) != 1 || record[1] != kRestartTag)
+    error->all(FLERR, "Fix cfd/force: the restart file holds its state in another layout");
+  restored_ = true;
 }
 
 double FixCfdForce::compute_vector(int n)

@@ -28,6 +28,7 @@
 #include "fix_rotating_frame.h"
 #include "modify.h"
 #include "per_atom_store.h"
+#include "SeriesFile.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -80,32 +81,6 @@ ConeInput parseCone(rfb::ArgumentParser &parser)
 constexpr double kRestartTag = 7302.0;
 constexpr int kRestartValues = 6;
 
-// Rewrite the CSV at path keeping its header and the rows with step <= lastStep (written
-// whole to a temporary file, then renamed). A missing file is fine. false + reason on failure.
-bool trimRowsAfter(const std::string &path, bigint lastStep, std::string &reason)
-{
-  FILE *in = fopen(path.c_str(), "r");
-  if (!in) return true;
-  std::vector<std::string> keep;
-  bool dropped = false;
-  char line[4096];
-  while (fgets(line, sizeof(line), in)) {
-    const bool header = keep.empty() && !(line[0] >= '0' && line[0] <= '9');
-    if (header || std::strtoll(line, nullptr, 10) <= lastStep) keep.emplace_back(line);
-    else dropped = true;
-  }
-  fclose(in);
-  if (!dropped) return true;
-  const std::string tmp = path + ".tmp";
-  FILE *out = fopen(tmp.c_str(), "w");
-  bool ok = out != nullptr;
-  for (size_t k = 0; ok && k < keep.size(); ++k) ok = fputs(keep[k].c_str(), out) >= 0;
-  if (out) ok = (fclose(out) == 0) && ok;
-  if (ok) ok = rename(tmp.c_str(), path.c_str()) == 0;
-  if (!ok) reason = std::string("cannot rewrite it without the rows after the restart step: ") + strerror(errno);
-  return ok;
-}
-
 }  // namespace
 
 FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
@@ -145,7 +120,7 @@ void FixSprayCoating::openFile()
   if (comm->me == 0) {
     // A restart from an earlier checkpoint than the file's last row: the rows after it are
     // recomputed by this run, so they are dropped first (else they would appear twice).
-    if (append && !trimRowsAfter(fileName_, update->ntimestep, reason)) problem = 1;
+    if (append && !rfb::trimSeriesAfter(fileName_, static_cast<double>(update->ntimestep), reason)) problem = 1;
     file_ = problem ? nullptr : fopen(fileName_.c_str(), append ? "a" : "w");
     if (!file_) {
       problem = 1;

@@ -101,6 +101,35 @@ foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid partic
   set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration PROCESSORS 2)
 endforeach()
 
+# ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
+foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint)
+  add_test(NAME cfdDemFoam_bad_input_${entry}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
+            --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+            --case ${PROJECT_SOURCE_DIR}/tests/cases/single_particle --project-dir ${RFB_OPENFOAM_PROJECT_DIR}
+            --entry ${entry})
+  set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration)
+endforeach()
+
+# A coupled run killed with SIGKILL after a checkpoint and continued from it
+# (tests/tools/coupled_resume.py, docs/checkpoints.md): particles without contacts on 1 and 2
+# ranks, bit for bit against an uninterrupted run; the reduced RFB through its driver's --resume:
+# every results row once and the same rows as the uninterrupted run, final statistics close.
+foreach(np 1 2)
+  add_test(NAME coupled_resume_is_bit_for_bit_np${np}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_resume.py --mode solver
+            --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
+            --project-dir ${RFB_OPENFOAM_PROJECT_DIR} --np ${np})
+  set_tests_properties(coupled_resume_is_bit_for_bit_np${np} PROPERTIES LABELS integration PROCESSORS ${np} TIMEOUT 600)
+endforeach()
+
+# 5 %: the final statistics of the continued run differ from the uninterrupted run's by 0.15-0.29 %
+# (measured, 2026-12-15: the restart's last-bit difference grown by the bed's chaos over 0.15 s);
+# a continued run that lost its coating state or its spray clock is off by tens of %.
+add_test(NAME coupled_resume_rfb_reduced_no_gap_no_duplicate
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_resume.py --mode driver --tolerance 0.05)
+set_tests_properties(coupled_resume_rfb_reduced_no_gap_no_duplicate PROPERTIES LABELS integration TIMEOUT 1500)
+
 # The reduced coupled FB case (cases/fb-paper/smoke_test.py): serial, 1.2 s from a 0.2 s settle,
 # the mean drop over [0.4, 1.2] s within 5 % of the bed's weight, and bounded; on two ranks,
 # short: bounded, the ranks used.

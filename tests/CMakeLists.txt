@@ -5,7 +5,8 @@ add_executable(rfbUnitTests
   unit/test_coating_statistics.cpp
   unit/test_drag_laws.cpp
   unit/test_voidage.cpp
-  unit/test_bed_expansion.cpp)
+  unit/test_bed_expansion.cpp
+  unit/test_series_file.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 # the paper's circulation estimator (rfbcoating.circulation) against hand-built series
@@ -52,7 +53,7 @@ set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIE
 
 # The paper's figures (validation/paper/): quick mode, 0.6 s runs that check the pipeline end to
 # end (runs, readers, plots, results); the trends are asserted by the full runs only.
-foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb)
+foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb slice_against_full)
   add_test(NAME paper_${figure}_quick
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)

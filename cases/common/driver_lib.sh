@@ -53,12 +53,14 @@ run_logged() {  # run_logged [--all] NAME LOG COMMAND...: runs COMMAND, its outp
     [[ "${statuses[1]}" == 0 ]] || die "could not write $log (tee exit status ${statuses[1]})"
 }
 
-run_cfd_dem_foam() {  # run_cfd_dem_foam DIR N: cfdDemFoam on the case DIR, serial or on N ranks
-    # (decomposed before, reconstructed after; the launcher of mpi_launch N, in the array launch),
-    # its log DIR/log.cfdDemFoam; stops on a failure, a run without End, or other rank counts
-    local runDir="$1" np="$2"
-    if [[ "$np" -gt 1 ]]; then
+run_cfd_dem_foam() {  # run_cfd_dem_foam DIR N [resume]: cfdDemFoam on the case DIR, serial or on N ranks
+    # (decomposed before unless resumed, reconstructed after; the launcher of mpi_launch N, in the
+    # array launch), its log DIR/log.cfdDemFoam; stops on a failure, a run without End, or other rank counts
+    local runDir="$1" np="$2" mode="${3:-}"
+    if [[ "$np" -gt 1 && "$mode" != resume ]]; then
         decomposePar -case "$runDir" > "$runDir/log.decomposePar" 2>&1 || die "decomposePar failed: see $runDir/log.decomposePar"
+    fi
+    if [[ "$np" -gt 1 ]]; then
         run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "${launch[@]}" "$BIN/cfdDemFoam" -case "$runDir" -parallel
     else
         run_logged cfdDemFoam "$runDir/log.cfdDemFoam" "$BIN/cfdDemFoam" -case "$runDir"
@@ -78,4 +80,24 @@ check_ranks() {  # check_ranks LOG N: dies unless LOG says that its run used N M
                   /^ *[0-9]+ by [0-9]+ by [0-9]+ MPI processor grid/ { print $1 * $3 * $5 }' "$1" | sort -u | tr '\n' ' ')
     [[ -n "$counts" ]] || die "$1 states no MPI rank count: cannot tell whether the run used $2 ranks"
     [[ "$counts" == "$2 " ]] || die "asked for $2 MPI ranks, but $1 says the run used ${counts% }"
+}
+
+resume_run() {  # resume_run STAGE RUNDIR FILE...: --resume of a coupled driver. The case files these
+    # options give (made in STAGE) must equal the FILEs the run in RUNDIR was started with (else the
+    # run would continue with other physics); the run is then taken back to its last complete
+    # checkpoint (rfbcoating.checkpoint: later time folders, dump samples and end-of-run files go,
+    # the logs are kept as *.until-<T>), and STAGE's controlDict (the new --end), started at that
+    # time, replaces the run's. Sets resumeTime.
+    local stage="$1" run="$2" f
+    shift 2
+    [[ -d "$run/system" ]] || die "--resume: $run holds no run (no system/ folder): start it without --resume"
+    for f in "$@"; do
+        cmp -s "$stage/$f" "$run/$f" || die "--resume: $run was started with other options or an older case template:" \
+            "its $f differs from what these options give ($(diff "$run/$f" "$stage/$f" 2>&1 | grep '^[<>]' | head -2 | tr '\n' ' '));" \
+            "resume with the options it was started with, or start it again without --resume"
+    done
+    resumeTime=$("$PYTHON" -m rfbcoating.checkpoint latest "$run") || exit 2
+    "$PYTHON" -m rfbcoating.checkpoint prepare "$run" | sed 's/^checkpoint:/Allrun:/' || exit 2
+    sed "s|^startTime .*|startTime       $resumeTime;|" "$stage/system/controlDict" > "$run/system/controlDict.tmp" &&
+        mv "$run/system/controlDict.tmp" "$run/system/controlDict" || die "cannot write $run/system/controlDict"
 }

@@ -53,13 +53,16 @@ Usage: Allrun [options]
   --write T          field write interval in s (default: reduced 0.02, full 0.05)
   --dump-every N     DEM steps between particle dumps (default: reduced 2000, full 6000)
   --run-dir DIR      output folder (default run/<variant>-<M>umf inside the case)
+  --resume           continue the run in the run folder from its last complete checkpoint (written
+                     at every written time, docs/checkpoints.md) up to --end, with the options it was
+                     started with (give them again: a run whose case files they change is refused)
   -h, --help         this text
 USAGE
 }
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
-write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1
+write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --case) need "$@"; caseDir="$2"; shift 2 ;;
@@ -89,6 +92,7 @@ while [[ $# -gt 0 ]]; do
         --write) need "$@"; write="$2"; shift 2 ;;
         --dump-every) need "$@"; dumpEvery="$2"; shift 2 ;;
         --run-dir) need "$@"; runDir="$2"; shift 2 ;;
+        --resume) resume=1; shift ;;
         -h|--help) usage; exit 0 ;;
         *) usage >&2; die "unknown option '$1'" ;;
     esac
@@ -190,10 +194,8 @@ umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
 # ---- 2. coupled run
 inletU="type fixedValue; value uniform (0 0 0);"  # set by the solver (couplingProperties/distributor)
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
+[[ "$resume" == 1 && ! -d "$runDir" ]] && die "--resume: no run folder $runDir (give the --run-dir of the run to continue)"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
-rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
-       "$runDir"/{log.*,screen.liggghts,mesh.json,run_info.txt,summary.txt,summary.json,*.png}
-cp -r "$COMMON/fb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
@@ -201,14 +203,28 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@RAMP@|$ramp|" \
         -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
-fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
-fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
-for f in system/decomposeParDict 0/U; do fill "$runDir/$f" > "$runDir/$f.tmp" && mv "$runDir/$f.tmp" "$runDir/$f"; done
-rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
-mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
 settledDump="$(dirname "$restart")/bed_settled.dump"
 [[ -f "$settledDump" ]] || die "$settledDump (the settled bed's particles) not found next to the restart"
-"$PYTHON" "$COMMON/choose_tracked.py" "$settledDump" "$trackSeed" "$runDir/DEM/tracked.in" || die "could not choose the tracked particles"
+make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
+    cp -r "$COMMON/fb_cfd/"{0,constant,system,DEM} "$1/"
+    fill "$1/constant/couplingProperties.template" > "$1/constant/couplingProperties"
+    fill "$1/system/controlDict.template" > "$1/system/controlDict"
+    for f in system/decomposeParDict 0/U; do fill "$1/$f" > "$1/$f.tmp" && mv "$1/$f.tmp" "$1/$f"; done
+    rm "$1/constant/couplingProperties.template" "$1/system/controlDict.template"
+    "$PYTHON" "$COMMON/choose_tracked.py" "$settledDump" "$trackSeed" "$1/DEM/tracked.in" || die "could not choose the tracked particles"
+}
+if [[ "$resume" == 1 ]]; then
+    stage="$(mktemp -d)"
+    make_case "$stage"
+    resume_run "$stage" "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
+    rm -rf "$stage"
+else
+    rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,checkpoints,[0-9]*} \
+           "$runDir"/{log.*,screen.liggghts,mesh.json,run_info.txt,summary.txt,summary.json,*.png}
+    make_case "$runDir"
+    mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
+fi
+# the run's settings (rewritten on --resume: the new --end)
 cat > "$runDir/run_info.txt" <<EOF
 variant=$variant
 N=$N
@@ -237,14 +253,16 @@ coat_start=$coatStart
 track_seed=$trackSeed
 EOF
 
-meshArgs=(--depth "$depth" --height "$height" --cell "$cell" --plenum "$plenum"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)
-"$PYTHON" "$COMMON/fb_mesh.py" "$runDir" "${meshArgs[@]}"
-blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+if [[ "$resume" == 0 ]]; then
+    meshArgs=(--depth "$depth" --height "$height" --cell "$cell" --plenum "$plenum"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic)
+    "$PYTHON" "$COMMON/fb_mesh.py" "$runDir" "${meshArgs[@]}"
+    blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+fi
 
 echo "Allrun: $variant FB, $N particles, 1 G, u0 = $u0 m/s = $multiple u_mf (u_mf $umf m/s), model $model," \
      "viscous $viscous, voidage $voidage, fluid velocity $fluidVelocity, ramp $ramp s, $end s, np $np -> $runDir"
 start=$(date +%s.%N)
-run_cfd_dem_foam "$runDir" "$np"
+run_cfd_dem_foam "$runDir" "$np" "$([[ "$resume" == 1 ]] && echo resume)"
 wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
 echo "wall_coupled_s=$wall" >> "$runDir/run_info.txt"
 echo "Allrun: cfdDemFoam took $wall s"

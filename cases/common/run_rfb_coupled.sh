@@ -52,11 +52,14 @@ Usage: Allrun [options]
   --track-seed N     seed of the choice of the 100 particles whose C_m(t) the paper's circulation
                      estimator samples every 1.5 ms (VTK-particles/tracked.txt; default 1)
   --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf[-annulus|-wenyu]-<frame> inside the case)
+  --resume           continue the run in the run folder from its last complete checkpoint (written
+                     at every written time, docs/checkpoints.md) up to --end, with the options it was
+                     started with (give them again: a run whose case files they change is refused)
   -h, --help         this text
 USAGE
 }
 
-swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -82,6 +85,7 @@ while [[ $# -gt 0 ]]; do
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --run-dir) need "$@"; runDir="$2"; shift 2 ;;
+        --resume) resume=1; shift ;;
         -h|--help) usage; exit 0 ;;
         *) usage >&2; die "unknown option '$1'" ;;
     esac
@@ -179,35 +183,45 @@ labFrame=0 gasOmega=$omega
 suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
 [[ "$fluidVelocity" != cell ]] && suffix+="-fluid$fluidVelocity"
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
+[[ "$resume" == 1 && ! -d "$runDir" ]] && die "--resume: no run folder $runDir (give the --run-dir of the run to continue)"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
-rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,[0-9]*} \
-       "$runDir"/{log.*,screen.liggghts,summary.txt,*.png}  # nothing of an earlier run may pass for this one's
-cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$runDir/"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
 }
-fill "$runDir/constant/couplingProperties.template" > "$runDir/constant/couplingProperties"
-fill "$runDir/system/controlDict.template" > "$runDir/system/controlDict"
-fill "$runDir/system/decomposeParDict" > "$runDir/system/decomposeParDict.tmp" && mv "$runDir/system/decomposeParDict.tmp" "$runDir/system/decomposeParDict"
-rm "$runDir/constant/couplingProperties.template" "$runDir/system/controlDict.template"
-mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
-# the paper's circulation estimator follows 100 randomly chosen particles (cases/common/circulation.py)
-"$PYTHON" "$COMMON/choose_tracked.py" "$bedDump" "$trackSeed" "$runDir/DEM/tracked.in" || die "could not choose the tracked particles"
-
-demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
-"$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"
-meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
-"$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
-blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
+    cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"
+    fill "$1/constant/couplingProperties.template" > "$1/constant/couplingProperties"
+    fill "$1/system/controlDict.template" > "$1/system/controlDict"
+    fill "$1/system/decomposeParDict" > "$1/system/decomposeParDict.tmp" && mv "$1/system/decomposeParDict.tmp" "$1/system/decomposeParDict"
+    rm "$1/constant/couplingProperties.template" "$1/system/controlDict.template"
+    # the paper's circulation estimator follows 100 randomly chosen particles (cases/common/circulation.py)
+    "$PYTHON" "$COMMON/choose_tracked.py" "$bedDump" "$trackSeed" "$1/DEM/tracked.in" || die "could not choose the tracked particles"
+}
+if [[ "$resume" == 1 ]]; then
+    stage="$(mktemp -d)"
+    make_case "$stage"
+    resume_run "$stage" "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
+    rm -rf "$stage"
+else
+    rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,checkpoints,[0-9]*} \
+           "$runDir"/{log.*,screen.liggghts,summary.txt,*.png}  # nothing of an earlier run may pass for this one's
+    make_case "$runDir"
+    mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
+    demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
+    "$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"
+    meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
+    "$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
+    blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
+fi
 
 echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
      "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
 echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, spray on at t = $coatStart s"
 start=$(date +%s)
-run_cfd_dem_foam "$runDir" "$np"
+run_cfd_dem_foam "$runDir" "$np" "$([[ "$resume" == 1 ]] && echo resume)"
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"
 foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warning: foamToVTK failed (see log)"
 postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeCellCentres" 2>&1 || echo "Allrun: warning: writeCellCentres failed (see log)"

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "DemCheckpoints.H"
 #include "LiggghtsHost.H"
 #include "MomentumExchange.h"
 #include "ParticleRouter.h"
@@ -146,6 +147,13 @@ CfdDemCoupling::CfdDemCoupling
         const vector origin(frame.lookupOrDefault<vector>("origin", Zero));
         add("omegaX", omega.x()); add("omegaY", omega.y()); add("omegaZ", omega.z());
         add("originX", origin.x()); add("originY", origin.y()); add("originZ", origin.z());
+        // a run continued from a checkpoint reads its particles from it (DemCheckpoints.H)
+        checkpoints_.reset(new DemCheckpoints(mesh.time(), coeffs));
+        variables.push_back({"resumed", checkpoints_->resumeFile().empty() ? "0" : "1"});
+        variables.push_back({"checkpoint", checkpoints_->resumeFile().empty() ? "none" : checkpoints_->resumeFile()});
+        // names the solver sets: the script must not get a second, conflicting value
+        std::vector<std::string> reserved;
+        for (const auto& v : variables) reserved.push_back(v.first);
         const dictionary extra(coeffs.subOrEmptyDict("variables"));
         for (const entry& e : extra)
         {
@@ -176,6 +184,13 @@ CfdDemCoupling::CfdDemCoupling
                     << "variables/" << e.keyword() << ": expected one string, word or number"
                     << exit(FatalIOError);
             }
+            if (std::find(reserved.begin(), reserved.end(), e.keyword()) != reserved.end())
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "variables/" << e.keyword() << ": the name is reserved, cfdDemFoam sets it itself "
+                    << "(reserved: demTimeStep couplingSteps omegaX omegaY omegaZ originX originY originZ "
+                    << "resumed checkpoint)" << exit(FatalIOError);
+            }
             variables.push_back({e.keyword(), value});
         }
         finalCommands_ = coeffs.lookupOrDefault<List<string>>("finalCommands", List<string>());
@@ -204,6 +219,16 @@ CfdDemCoupling::CfdDemCoupling
                 << "the DEM script " << script << " defines no 'fix ID all cfd/force': the gas "
                 << "could not push the particles" << exit(FatalIOError);
         }
+        if (!checkpoints_->resumeFile().empty()
+         && host_->step() != DemCheckpoints::recordedStep(checkpoints_->resumeFile()))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "the run continues from " << checkpoints_->resumeFile() << " (DEM step "
+                << DemCheckpoints::recordedStep(checkpoints_->resumeFile()) << "), but after the DEM script "
+                << script << " LIGGGHTS is at step " << host_->step() << ": the script did not read it. "
+                << "Read the bed with: if \"${resumed} == 1\" then \"read_restart ${checkpoint}\" else ..."
+                << exit(FatalIOError);
+        }
         globalParticles_ = host_->globalCount();
         Info<< "cfdDemFoam: LIGGGHTS hosted in-process, " << globalParticles_ << " particles, "
             << demStepsPerCfdStep_ << " DEM steps of " << demTimeStep_ << " s per CFD step" << endl;
@@ -226,6 +251,11 @@ void CfdDemCoupling::finish()
         Info<< "cfdDemFoam: LIGGGHTS: " << line.c_str() << endl;
         host_->command(line);
     }
+}
+
+void CfdDemCoupling::checkpoint()
+{
+    if (host_ && checkpoints_) checkpoints_->write(*host_);
 }
 
 void CfdDemCoupling::close()

@@ -39,6 +39,8 @@ class LiggghtsHost;
 namespace Foam
 {
 
+class DemCheckpoints;
+
 class CfdDemCoupling
 {
 public:
@@ -71,6 +73,10 @@ public:
     //  (e.g. write_restart, write_dump), so that a run can be continued or inspected
     void finish();
 
+    //- At a write time, after the fields: the LIGGGHTS restart of the same time
+    //  (DemCheckpoints), so that the run can be continued from it
+    void checkpoint();
+
     //- Delete the hosted LIGGGHTS (before MPI_Finalize); nothing may be called after it
     void close();
 
@@ -102,6 +108,7 @@ private:
     std::unique_ptr<rfb::ParticleRouter> partRouter_;
     std::unique_ptr<rfb::MomentumExchange> exchange_;
     std::unique_ptr<rfb::LiggghtsHost> host_;
+    std::unique_ptr<DemCheckpoints> checkpoints_;
     label demStepsPerCfdStep_;
     List<string> finalCommands_;
     scalar demTimeStep_;

@@ -115,4 +115,6 @@ void LiggghtsHost::setForces(const std::vector<double>& forces)
 
 double LiggghtsHost::timeStep() const { return lmp_->update->dt; }
 
+long LiggghtsHost::step() const { return static_cast<long>(lmp_->update->ntimestep); }
+
 } // namespace rfb

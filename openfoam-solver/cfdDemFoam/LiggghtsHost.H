@@ -48,6 +48,8 @@ public:
     bool hasForceFix() const;
 
     double timeStep() const;
+    // The DEM step counter (LIGGGHTS' ntimestep, kept in restart files).
+    long step() const;
     LAMMPS_NS::LAMMPS* lammps() { return lmp_; }
 
 private:

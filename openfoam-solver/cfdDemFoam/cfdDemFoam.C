@@ -21,6 +21,7 @@ Description
 #include "fvCFD.H"
 #include "pimpleControl.H"
 #include "CfdDemCoupling.H"
+#include "SeriesFile.h"
 
 int main(int argc, char *argv[])
 {
@@ -73,8 +74,24 @@ int main(int argc, char *argv[])
     if (Pstream::master() && fromPatch >= 0 && toPatch >= 0)
     {
         mkDir(runTime.globalPath()/"postProcessing");
-        pressureFile.reset(new OFstream(runTime.globalPath()/"postProcessing"/"pressureDrop.dat"));
-        pressureFile() << "# time  pressureDrop(Pa) " << pressureDropFrom << " - " << pressureDropTo << nl;
+        const fileName file(runTime.globalPath()/"postProcessing"/"pressureDrop.dat");
+        // A run continued from a written time appends to the series of the run that wrote it,
+        // without the rows that run wrote after that time (this run writes them again).
+        const bool continued = startTime > 0 && isFile(file);
+        std::string reason;
+        if (continued && !rfb::trimSeriesAfter(file, startTime + 0.5*runTime.deltaTValue(), reason))
+        {
+            FatalErrorInFunction << reason << exit(FatalError);
+        }
+        pressureFile.reset(new OFstream(file, IOstream::ASCII, IOstream::currentVersion, IOstream::UNCOMPRESSED, continued));
+        if (!pressureFile().good())
+        {
+            FatalErrorInFunction << "cannot open " << file << " for writing" << exit(FatalError);
+        }
+        if (!continued)
+        {
+            pressureFile() << "# time  pressureDrop(Pa) " << pressureDropFrom << " - " << pressureDropTo << nl;
+        }
     }
 
     Info<< "\nStarting time loop\n" << endl;
@@ -114,6 +131,7 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        particles.checkpoint();  // at a write time: the particles beside the fields
 
         // not runTime.run(): it would execute the function objects a second time this step
         const bool last = runTime.value() >= runTime.endTime().value() - 0.5*runTime.deltaTValue();

@@ -107,9 +107,12 @@ def write_case(case, model, scenario, u0):
     replace_in(os.path.join(case, "0", "U"), "(0 0 0)", f"(0 0 {u0!r})")
     lines = [f"# {scenario}: written by tests/tools/coupled_single_particle.py",
              f"include {COMMON}/paper_dem.in", f"include {COMMON}/contact_law.in"]
+    creation = []
     for i, (x, y, z, d) in enumerate(s["particles"], 1):
-        lines += [f"create_atoms 1 single {x!r} {y!r} {z!r} units box",
-                  f"set atom {i} diameter {d!r} density {RHO_P!r}"]
+        creation += [f"create_atoms 1 single {x!r} {y!r} {z!r} units box",
+                     f"set atom {i} diameter {d!r} density {RHO_P!r}"]
+    # a run continued from a checkpoint has its particles from the restart (DEM/in.liggghts)
+    lines.append('if "${resumed} == 0" then ' + " ".join(f'"{c}"' for c in creation))
     if s["moving"]:
         lines += [f"fix grav all gravity {G!r} vector 0 0 -1", "fix integr all nve/sphere"]
     open(os.path.join(case, "DEM", "particles.in"), "w").write("\n".join(lines) + "\n")

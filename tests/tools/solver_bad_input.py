@@ -2,6 +2,8 @@
 """cfdDemFoam must stop with a non-zero exit (not a crash) and a FOAM FATAL error whose text names
 the offending entry and value, for each bad couplingProperties value (on the packed-bed case);
 for a dictionary entry the error must also name the file (couplingProperties, with its line).
+The LIGGGHTS entries (reserved variable names, checkpointsKept, a start from a written time
+without its checkpoint) run on tests/cases/single_particle (--case).
 Not dictionary entries: the reason when a cell is overfilled with particles, the rank count
 when started on 2 ranks without -parallel (the build's MPI launcher, rfbcoating.mpi),
 and the file when the frozen particles cannot be read."""
@@ -38,10 +40,20 @@ CASES = {
     "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
     # not a dictionary entry: mpirun -np 2 without -parallel
     "noParallel": ("minVoidage      0;", "minVoidage      0;", "started on 2 MPI ranks without -parallel"),
+    # LIGGGHTS-hosting entries, on the single-particle case (tests/cases/single_particle)
+    "reservedVariable": ('particleFile    "$FOAM_CASE/DEM/particles.in";',
+                         'particleFile    "$FOAM_CASE/DEM/particles.in";\n        resumed 1;',
+                         "variables/resumed: the name is reserved"),
+    "checkpointsKept": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;\n    checkpointsKept 0;",
+                        "checkpointsKept 0 must be >= 1"),
+    # a start from a written time whose particles were never checkpointed (STARTED_LATE)
+    "startWithoutCheckpoint": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
+                               "the run starts at the written time 0.05 s", "checkpoints/dem_0.05.restart"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles from", "constant/none.dat"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
 NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile"}  # their error names no couplingProperties line
+STARTED_LATE = {"startWithoutCheckpoint"}  # 0/ copied to 0.05/, controlDict startTime 0.05
 
 
 def fatal_errors(out):
@@ -82,6 +94,13 @@ def main():
         if old not in text:
             sys.exit(f"the test case lacks '{old}'")
         open(props, "w").write(text.replace(old, new))
+        if a.entry in STARTED_LATE:
+            shutil.copytree(os.path.join(case, "0"), os.path.join(case, "0.05"))
+            control = os.path.join(case, "system", "controlDict")
+            text = open(control).read()
+            if "startTime       0;" not in text:
+                sys.exit("the test case's controlDict lacks 'startTime       0;'")
+            open(control, "w").write(text.replace("startTime       0;", "startTime       0.05;"))
         subprocess.run([a.blockmesh, "-case", case], env=env, capture_output=True, check=True)
         try:
             command = [os.path.abspath(a.solver), "-case", case]

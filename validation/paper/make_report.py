@@ -18,6 +18,7 @@ FIGURES = [
     ("fig10", "Fig. 10: Cv(t) at 1.8 u_mf for 10, 20, 40 G", "fig10_cv_G.py"),
     ("fig11", "Fig. 11: mean circulation time against G", "fig11_circulation_G.py"),
     ("fig13", "Fig. 13: FB against RFB (10 G, 1.8 u_mf)", "fig13_fb_against_rfb.py"),
+    ("slice_against_full", "The whole vessel against the reduced slice (10 G, 1.8 u_mf): the headline case", "slice_against_full.py"),
 ]
 
 

@@ -4,18 +4,22 @@ paper's numbers, and the machine-readable result of a figure.
 
 A run is one case driver call into validation/run/paper/<name>/ (quick mode:
 validation/run/paper-quick/<name>/); it counts as complete when its summary.txt exists (the
-driver writes it last) and its options file matches, else it is run again from the start."""
+driver writes it last) and its options file matches; a run started with the same options that
+stopped is continued from its last checkpoint (--resume, docs/checkpoints.md), else it is run
+again from the start."""
+import argparse
 import csv
 import datetime
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 
 import numpy as np
 
-from rfbcoating import circulation
+from rfbcoating import checkpoint, circulation
 from rfbcoating.liggghts import read_dump
 from rfbcoating.openfoam import coupling_value, read_field
 
@@ -46,15 +50,47 @@ def run_case(name, driver, options, quick):
     if os.path.exists(stamp):
         os.remove(stamp)  # a rerun that stops must not pass for a run with the old options
     command = [os.path.join(ROOT, "cases", driver)] + options + ["--run-dir", folder]
+    # a run started with these options that stopped (killed, out of time) continues from its last
+    # checkpoint (docs/checkpoints.md); the driver refuses it if its case files differ
+    begun = os.path.join(folder, "paper_run_started.json")
+    if (os.path.exists(begun) and json.load(open(begun)) == options + [RUN_VERSION]
+            and os.path.exists(os.path.join(folder, "checkpoints", "latest"))):
+        command.append("--resume")
+    else:
+        os.makedirs(folder, exist_ok=True)
+        with open(begun + ".tmp", "w") as f:
+            json.dump(options + [RUN_VERSION], f)
+        os.replace(begun + ".tmp", begun)
     print("paper: " + " ".join(command), flush=True)
     started = datetime.datetime.now()
-    if subprocess.run(command).returncode != 0:
-        sys.exit(f"paper: the run {name} failed: see {folder}")
+    process = subprocess.Popen(command, start_new_session=True)
+    try:
+        status = process.wait(timeout=PIECE_SECONDS)
+    except subprocess.TimeoutExpired:
+        stop_run(process, folder)
+        try:
+            where = "its checkpoint at t = %s s" % checkpoint.latest(folder)[0]
+        except checkpoint.CheckpointError:
+            where = "no checkpoint yet (it will start again)"
+        print(f"paper: {name}: stopped after the piece of {PIECE_SECONDS / 60:g} min (--piece-minutes), at {where}; "
+              "run the script again to continue it", flush=True)
+        sys.exit(3)
+    if status != 0:
+        sys.exit(f"paper: the run {name} failed or stopped: see {folder}; run the script again to continue it "
+                 "from its last checkpoint")
     with open(stamp + ".tmp", "w") as f:
         json.dump(options + [RUN_VERSION], f)
     os.replace(stamp + ".tmp", stamp)
     print(f"paper: {name} took {(datetime.datetime.now() - started).total_seconds():.0f} s", flush=True)
     return folder
+
+
+def stop_run(process, folder):
+    """Kill a driver started in its own session and every process of its case (the MPI ranks
+    live in their launcher's daemon's session): the run continues later from its last checkpoint."""
+    os.killpg(process.pid, signal.SIGKILL)
+    subprocess.run(["pkill", "-KILL", "-f", "--", "-case " + folder], check=False)
+    process.wait()
 
 
 def rfb(name, G, multiple, end, quick, full=False, extra=()):
@@ -202,11 +238,26 @@ RFB_END = 5.3  # s: the RFB runs of the figures, 5 s of coating from 0.3 s
 
 
 def parser(doc, end=True):
-    """The figure scripts' command line: --quick, and --end (the RFB runs' length) unless end=False."""
-    import argparse
+    """The figure scripts' command line: --quick, --piece-minutes, and --end (the RFB runs' length)
+    unless end=False."""
     p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true",
                    help=f"runs of {QUICK_END} s into validation/run/paper-quick/: checks the pipeline, asserts nothing")
     if end:
         p.add_argument("--end", type=float, default=RFB_END, help="simulated time of the RFB runs, s (spray on at 0.3 s)")
+    p.add_argument("--piece-minutes", type=float, action=_PieceMinutes, metavar="M",
+                   help="stop a run after M minutes of wall time (exit 3): running the script again continues it "
+                        "from its last checkpoint, so the set is made in pieces that fit a sitting (default: no limit)")
     return p
+
+
+PIECE_SECONDS = None  # wall-time limit of one driver call (--piece-minutes), None: none
+
+
+class _PieceMinutes(argparse.Action):
+    def __call__(self, parser, namespace, value, option_string=None):
+        global PIECE_SECONDS
+        if not value > 0:
+            parser.error("--piece-minutes must be > 0")
+        PIECE_SECONDS = 60 * value
+        setattr(namespace, self.dest, value)
