@@ -58,6 +58,11 @@ foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_veloci
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
+# The ParaView state of a run renders the view of Figs. 6/7 headless (skipped without ParaView).
+add_test(NAME paraview_state_renders_the_bed_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/paraview_state.py)
+set_tests_properties(paraview_state_renders_the_bed_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE
+  SKIP_RETURN_CODE 77)
 # Lab against rotating frame and 2 ranks against 1 with rfb-compare, tolerances from the seed
 # spread (validation/paper/coupled_compare.py); quick: the pipeline only, the full run asserts.
 add_test(NAME coupled_compare_frames_and_ranks_pipeline_quick

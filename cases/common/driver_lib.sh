@@ -82,6 +82,13 @@ check_ranks() {  # check_ranks LOG N: dies unless LOG says that its run used N M
     [[ "$counts" == "$2 " ]] || die "asked for $2 MPI ranks, but $1 says the run used ${counts% }"
 }
 
+resume_check() {  # resume_check RUNDIR: --resume needs a run folder with a complete checkpoint;
+    # checked right after the options, before anything runs or is written
+    [[ -d "$1" ]] || die "--resume: no run folder $1 (give the --run-dir of the run to continue)"
+    local why
+    why=$("$PYTHON" -m rfbcoating.checkpoint latest "$1" 2>&1 >/dev/null) || die "--resume: ${why#checkpoint: error: }"
+}
+
 resume_run() {  # resume_run STAGE RUNDIR FILE...: --resume of a coupled driver. The case files these
     # options give (made in STAGE) must equal the FILEs the run in RUNDIR was started with (else the
     # run would continue with other physics); the run is then taken back to its last complete

@@ -112,6 +112,7 @@ positive --end "$end"; integer --track-seed "$trackSeed"
 number --coat-start "$coatStart"
 awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
 [[ -z "$write" ]] && { [[ "$variant" == reduced ]] && write=0.02 || write=0.05; }
+[[ "$resume" == 1 ]] && resume_check "${runDir:-$caseDir/run/$variant-${multiple}umf}"
 positive --write "$write"
 write=$("$PYTHON" -c "print(min(float('$write'), float('$end')))")  # at least the last time is written
 [[ -z "$dumpEvery" ]] && { [[ "$variant" == reduced ]] && dumpEvery=2000 || dumpEvery=6000; }
@@ -194,7 +195,6 @@ umf=$(sed -n 's/^u_mf = \([0-9.e+-]*\) m\/s.*$/\1/p' <<< "$umfOut")
 # ---- 2. coupled run
 inletU="type fixedValue; value uniform (0 0 0);"  # set by the solver (couplingProperties/distributor)
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
-[[ "$resume" == 1 && ! -d "$runDir" ]] && die "--resume: no run folder $runDir (give the --run-dir of the run to continue)"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
@@ -215,6 +215,7 @@ make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
 }
 if [[ "$resume" == 1 ]]; then
     stage="$(mktemp -d)"
+    trap 'rm -rf "$stage"' EXIT
     make_case "$stage"
     resume_run "$stage" "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
     rm -rf "$stage"

@@ -108,6 +108,10 @@ filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
 positive --end "$end"
+suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
+[[ "$fluidVelocity" != cell ]] && suffix+="-fluid$fluidVelocity"
+[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
+[[ "$resume" == 1 ]] && resume_check "$runDir"
 [[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
 number --coat-start "$coatStart"
 awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
@@ -180,10 +184,6 @@ grep '^warning' <<< "$umfReport" | sed 's/^/Allrun: rfb-umf: /' || true
 
 labFrame=0 gasOmega=$omega
 [[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
-suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
-[[ "$fluidVelocity" != cell ]] && suffix+="-fluid$fluidVelocity"
-[[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
-[[ "$resume" == 1 && ! -d "$runDir" ]] && die "--resume: no run folder $runDir (give the --run-dir of the run to continue)"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
@@ -202,6 +202,7 @@ make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
 }
 if [[ "$resume" == 1 ]]; then
     stage="$(mktemp -d)"
+    trap 'rm -rf "$stage"' EXIT
     make_case "$stage"
     resume_run "$stage" "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
     rm -rf "$stage"

@@ -13,7 +13,8 @@ the same sample times, and the same final state.
                   forces of fix cfd/force exactly).
   --mode driver   cases/rfb-reduced/Allrun (a 0.1 s spin-up, then --end s with the spray open from
                   0.1 s), killed after its checkpoint at >= --kill-after s and continued with
-                  --resume: the results folder (rfb-results/1) must hold the same times as the
+                  --resume (and a --resume with another --half-angle must be refused, exit 2,
+                  naming couplingProperties): the results folder (rfb-results/1) must hold the same times as the
                   uninterrupted run's in coating.csv, pressure_drop.csv and particles_cm.csv, each
                   once, and the same rows up to the checkpoint; after it, the bed (thousands of
                   contacts) is chaotic and LIGGGHTS sums the contact forces in another order after
@@ -197,6 +198,13 @@ def driver_mode(a):
         started = time.time()
         run([allrun] + options + ["--run-dir", whole], None, os.path.join(work, "log.whole"), timeout=1500)
         wall_whole = time.time() - started
+        # a continuation with other physics is refused, naming the file that differs
+        r = subprocess.run([allrun] + options + ["--half-angle", "20", "--run-dir", whole, "--resume"],
+                           capture_output=True, text=True, timeout=600)
+        if r.returncode != 2 or "was started with other options" not in r.stderr or "couplingProperties" not in r.stderr:
+            sys.exit(f"--resume with another --half-angle: exit {r.returncode}, expected 2 and a refusal naming "
+                     f"couplingProperties; stderr: {r.stderr[-500:]}")
+        print("refused: " + next(l for l in r.stderr.splitlines() if "other options" in l)[:200])
         shutil.rmtree(killed, ignore_errors=True)
         started = time.time()
         t = start_and_kill([allrun] + options + ["--run-dir", killed], killed, a.kill_after, log=os.path.join(work, "log.killed"))

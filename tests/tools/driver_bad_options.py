@@ -26,6 +26,11 @@ CASES = [
     (RFB, ["--fluid-velocity", "nodal"], "--fluid-velocity must be cell or interpolated, got 'nodal'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
+    # --resume needs the run folder and a complete checkpoint in it (checked before anything runs)
+    (RFB, ["--resume"], "--resume: no run folder"),
+    (FB, ["--resume"], "--resume: no run folder"),
+    # an existing run folder without a checkpoint: named, and left as it was (empty)
+    (RFB, ["--resume"], "--resume: ", {}, "no complete checkpoint"),
     (DPM, ["--end", "x"], "option --end: 'x' is not a non-negative number"),
     (DPM, ["--bogus"], "unknown option '--bogus' (see --help)"),
     # the MPI launcher is $RFB_MPIEXEC (cases/common/driver_lib.sh): a missing one is named
@@ -45,18 +50,24 @@ def main():
         else:
             print(f"ok: {name}")
     with tempfile.TemporaryDirectory() as work:
-        for k, (driver, options, message, *env) in enumerate(CASES):
+        for k, (driver, options, message, *extra) in enumerate(CASES):
+            env = extra[0] if extra else {}
+            existing = extra[1] if len(extra) > 1 else None  # the run folder exists (empty); the error says this
             name = f"{os.path.basename(os.path.dirname(driver))} {' '.join(options)}"
             if not message.strip() or options[0] not in message:
                 failures.append(f"{name}: the expected message {message!r} does not name the option {options[0]}")
                 continue
             run_dir = os.path.join(work, f"run{k}")
+            if existing:
+                os.makedirs(run_dir)
             r = subprocess.run([driver] + options + ["--run-dir", run_dir], capture_output=True, text=True,
-                               timeout=120, stdin=subprocess.DEVNULL, env=dict(os.environ, **(env[0] if env else {})))
+                               timeout=120, stdin=subprocess.DEVNULL, env=dict(os.environ, **env))
             errors = [l for l in r.stderr.splitlines() if l.startswith("Allrun: error: ")]
-            if r.returncode != 2 or not any(l.startswith("Allrun: error: " + message) for l in errors):
-                failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 2 and {message!r}")
-            elif os.path.exists(run_dir):
+            if r.returncode != 2 or not any(l.startswith("Allrun: error: " + message) and (not existing or existing in l)
+                                            for l in errors):
+                failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 2 and "
+                                f"{message!r}{' ... ' + repr(existing) if existing else ''}")
+            elif os.path.exists(run_dir) and (not existing or os.listdir(run_dir)):
                 failures.append(f"{name}: refused, but wrote {run_dir}")
             else:
                 print(f"ok: {name}: {message}")

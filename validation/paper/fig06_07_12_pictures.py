@@ -1,18 +1,22 @@
 #!/usr/bin/python3
 """Paper Figs. 6, 7 and 12 are pictures: the bed in 3D (Fig. 6) and in a cross-section (Fig. 7)
 with the particles coloured by their coating mass C_m at several coating times, and the FB's
-front view (Fig. 12). Drawn headless with matplotlib from a run's particle dumps
-(VTK-particles/particles_*.txt: positions and C_m, the same data as the run's VTK dumps) and
-its gas voidage (the bubbles: cells above the paper's Ergun / Wen-Yu switch, eps > 0.8).
-The RFB is drawn in the lab: the rotating-frame coordinates are turned back by the frame angle,
-so that the spray cone (apex on the axis, pointing up) stays at the top as in the paper.
+front view (Fig. 12). Rendered headless with Debian's VTK (python3-vtk9, under xvfb-run when
+there is no display: the script re-runs itself so) from the run's VTK outputs: the particle dumps
+VTK-particles/particles_<step>.vtk (spheres of their radius, coloured by C_m) over the gas
+voidage of the nearest written time (VTK/, foamToVTK; grey, the bubbles light: eps > 0.8 is the
+paper's Ergun / Wen-Yu switch), cut at mid-depth (rfbcoating.render). The RFB is drawn in the
+lab: the rotating-frame coordinates are turned back by the frame angle, so that the spray cone
+(apex on the axis, pointing up, red) stays at the top as in the paper. The same view opens in
+ParaView from cases/common/paraview/bed_state.py (File > Load State, or pvbatch).
 Asserted: bubbles are there (cells with eps > 0.8 in the settled bed region at the last time).
 Uses the runs of fig10_cv_G.py (RFB 10 G) and fig13_fb_against_rfb.py (FB), made when missing.
 
-  validation/paper/fig06_07_12_pictures.py [--quick]"""
+  validation/paper/fig06_07_12_pictures.py [--quick]     (needs: apt-get install python3-vtk9 xvfb)"""
 import math
 import os
 import re
+import shutil
 import sys
 
 import matplotlib
@@ -21,36 +25,72 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import paper_runs as pr  # noqa: E402
-from rfbcoating.liggghts import read_dump  # noqa: E402
+from rfbcoating import render  # noqa: E402
 from rfbcoating.openfoam import read_field  # noqa: E402
 
 BUBBLE = 0.8
 
 
 def snapshots(folder, count=4):
-    """(coating time, positions in the lab, C_m) at `count` dumps spread over the coating time."""
+    """(coating time, particle VTK dump, frame angle in degrees, gas .vtm of the nearest written
+    time) at `count` dumps spread over the coating time."""
     dt = pr.case_value(folder, "demTimeStep")
     start = pr.case_value(folder, "coatStart", 0.0)
     omega = pr.case_value(folder, "vesselOmega", 0.0)
     rotating = pr.case_value(folder, "labFrame", 1.0) == 0.0
     dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
-                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+                   if re.fullmatch(r"particles_[0-9]+\.vtk", f))
+    if not dumps:
+        sys.exit(f"fig06_07_12: {folder}/VTK-particles: no particles_<step>.vtk dumps")
     coated = [(s, f) for s, f in dumps if (s - dumps[0][0]) * dt > start]
     if len(coated) < count:
         sys.exit(f"fig06_07_12: {folder}: {len(coated)} particle dumps after the spray start, {count} needed")
     picks = [coated[int(k * (len(coated) - 1) / (count - 1))] for k in range(count)]
+    gas = render.gas_times(os.path.join(folder, "VTK"))
     out = []
     for step, name in picks:
         t = (step - dumps[0][0]) * dt
-        d = read_dump(os.path.join(folder, "VTK-particles", name))
-        x, y, z = d["x"], d["y"], d["z"]
-        if rotating:
-            # fix rotating/frame turns at omega about +y from the spin-up's start (the DEM clock's
-            # zero): a frame point is in the lab at R_y(theta) x, theta = omega (clockOrigin + t)
-            a = omega * (pr.case_value(folder, "clockOrigin", 0.0) + t)
-            x, z = x * math.cos(a) + z * math.sin(a), -x * math.sin(a) + z * math.cos(a)
-        out.append((t - start, np.stack([x, y, z], 1), d["f_spray[1]"]))
+        # fix rotating/frame turns at omega about +y from the spin-up's start (the DEM clock's
+        # zero): a frame point is in the lab at R_y(theta) x, theta = omega (clockOrigin + t)
+        angle = math.degrees(omega * (pr.case_value(folder, "clockOrigin", 0.0) + t)) if rotating else 0.0
+        vtm = min(gas, key=lambda g: abs(g[0] - t))[1]
+        out.append((t - start, os.path.join(folder, "VTK-particles", name), angle, vtm))
     return out
+
+
+def panels(folder, views, out, tag, title, cone, circles, size, **camera):
+    """Render each snapshot in each view into out/<tag>_<k>_<view>.png; returns [(t, [png per view])]
+    with C_m coloured on one scale (the 99th percentile of the last snapshot)."""
+    snaps = snapshots(folder)
+    last = render.read_particles(snaps[-1][1])
+    from vtk.util.numpy_support import vtk_to_numpy
+    cm_max = float(np.percentile(vtk_to_numpy(last.GetPointData().GetArray("f_spray[1]")), 99)) or 1.0
+    result = []
+    for k, (t, dump, angle, vtm) in enumerate(snaps):
+        particles = render.read_particles(dump)
+        gas = render.read_gas(vtm)
+        pngs = []
+        for view in views:
+            png = os.path.join(out, f"{tag}_{k}_{view}.png")
+            render.render(png, particles, cm_max, gas=gas if view == "front" else None, angle_deg=angle, view=view,
+                          title=f"{title}, t = {t:.2f} s", cone=cone, circles=circles, size=size, **camera)
+            pngs.append(png)
+        result.append((t, pngs))
+    return result, cm_max
+
+
+def compose(result, rows, path, suptitle, cm_max):
+    """One PNG of the rendered panels: a column per time, a row per view."""
+    fig, axes = plt.subplots(rows, len(result), figsize=(3.6 * len(result), 3.4 * rows), squeeze=False)
+    for j, (t, pngs) in enumerate(result):
+        for i, png in enumerate(pngs):
+            axes[i][j].imshow(plt.imread(png))
+            axes[i][j].set_axis_off()
+    fig.suptitle(f"{suptitle} (C_m from 0 to {cm_max:.0f} DEM steps in the zone, viridis)")
+    fig.tight_layout()
+    fig.savefig(path + ".tmp.png", dpi=110)
+    os.replace(path + ".tmp.png", path)
+    plt.close(fig)
 
 
 def bubble_share(folder, radial):
@@ -67,55 +107,41 @@ def bubble_share(folder, radial):
 
 
 def draw_rfb(folder, out, quick):
-    snaps = snapshots(folder)
-    vmax = max(float(np.percentile(cm, 99)) for _, _, cm in snaps) or 1.0
-    fig = plt.figure(figsize=(14, 7))
-    for k, (t, pos, cm) in enumerate(snaps):
-        ax = fig.add_subplot(2, 4, k + 1, projection="3d")
-        sc = ax.scatter(pos[:, 0], pos[:, 1], pos[:, 2], c=cm, s=2, cmap="viridis", vmin=0, vmax=vmax)
-        ax.set_box_aspect((1, 0.3, 1)); ax.set_axis_off()
-        ax.set_title(f"Fig. 6: t = {t:.2f} s", fontsize=9)
-        ax2 = fig.add_subplot(2, 4, k + 5)
-        ax2.scatter(pos[:, 0] * 1e3, pos[:, 2] * 1e3, c=cm, s=3, cmap="viridis", vmin=0, vmax=vmax)
-        h = pr.case_value(folder, "coneHeight"); half = math.radians(pr.case_value(folder, "halfAngle"))
-        ax2.plot([-h * math.tan(half) * 1e3, 0, h * math.tan(half) * 1e3], [h * 1e3, 0, h * 1e3], "r-", lw=0.8)
-        th = np.linspace(0, 2 * math.pi, 200)
-        ax2.plot(60 * np.cos(th), 60 * np.sin(th), "k-", lw=0.6)
-        ax2.plot(20 * np.cos(th), 20 * np.sin(th), "k:", lw=0.6)
-        ax2.set_aspect("equal"); ax2.set_xlabel("x (mm)")
-        if k == 0:
-            ax2.set_ylabel("z (mm), up")
-        ax2.set_title(f"Fig. 7: cross-section, t = {t:.2f} s", fontsize=9)
-    fig.colorbar(sc, ax=fig.axes, shrink=0.6, label="C_m (DEM steps in the zone)")
-    fig.suptitle("RFB 10 G, 1.8 u_mf, reduced slice: particles coloured by C_m; spray cone in red" +
-                 (" (quick)" if quick else ""))
-    fig.savefig(os.path.join(out, "fig06_07.png"), dpi=110)
-    plt.close(fig)
+    h, half = pr.case_value(folder, "coneHeight"), math.radians(pr.case_value(folder, "halfAngle"))
+    work = os.path.join(out, "render")
+    os.makedirs(work, exist_ok=True)
+    result, cm_max = panels(folder, ("oblique", "front"), work, "rfb", "RFB 10 G", (h, half),
+                            (0.06, pr.case_value(folder, "filterRadius")), (700, 700))
+    compose(result, 2, os.path.join(out, "fig06_07.png"),
+            "Figs. 6 (top, 3D) and 7 (bottom, cross-section over the gas voidage): RFB 10 G, 1.8 u_mf, reduced slice"
+            + (" (quick)" if quick else ""), cm_max)
 
 
 def draw_fb(folder, out, quick):
-    snaps = snapshots(folder)
-    vmax = max(float(np.percentile(cm, 99)) for _, _, cm in snaps) or 1.0
-    fig, axes = plt.subplots(1, 4, figsize=(14, 4.5))
-    for ax, (t, pos, cm) in zip(axes, snaps):
-        sc = ax.scatter(pos[:, 0] * 1e3, pos[:, 2] * 1e3, c=cm, s=3, cmap="viridis", vmin=0, vmax=vmax)
-        ax.set_aspect("equal"); ax.set_xlim(-60, 60); ax.set_ylim(0, 120)
-        ax.set_xlabel("x (mm)"); ax.set_title(f"t = {t:.2f} s", fontsize=9)
-    axes[0].set_ylabel("z (mm)")
-    fig.colorbar(sc, ax=list(axes), shrink=0.8, label="C_m")
-    fig.suptitle("Fig. 12: FB 1 G, 1.8 u_mf, reduced slice, front view coloured by C_m" + (" (quick)" if quick else ""))
-    fig.savefig(os.path.join(out, "fig12.png"), dpi=110)
-    plt.close(fig)
+    work = os.path.join(out, "render")
+    os.makedirs(work, exist_ok=True)
+    result, cm_max = panels(folder, ("front",), work, "fb", "FB 1 G", None, (), (700, 700), focus=(0, 0, 0.06),
+                            half_height=0.066)
+    compose(result, 1, os.path.join(out, "fig12.png"),
+            "Fig. 12: FB 1 G, 1.8 u_mf, reduced slice, front view over the gas voidage" + (" (quick)" if quick else ""), cm_max)
 
 
 def main():
     p = pr.parser(__doc__, end=False)
     a = p.parse_args()
+    try:
+        render.in_virtual_display(sys.argv)
+    except render.RenderError as e:
+        sys.exit(f"fig06_07_12: {e}")
     rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
     fb = pr.fb(a.quick)
     out = pr.out_dir(a.quick)
-    draw_rfb(rfb, out, a.quick)
-    draw_fb(fb, out, a.quick)
+    try:
+        draw_rfb(rfb, out, a.quick)
+        draw_fb(fb, out, a.quick)
+    except render.RenderError as e:
+        sys.exit(f"fig06_07_12: {e}")
+    shutil.rmtree(os.path.join(out, "render"), ignore_errors=True)  # the panels are in the figures
     share_rfb, t_rfb = bubble_share(rfb, True)
     items = [pr.item(f"bubbles in the RFB bed region r > 48 mm (cells with eps > {BUBBLE}) at t = {t_rfb} s",
                      f"{100 * share_rfb:.1f} %", share_rfb > 0, paper="bubbles visible (Fig. 7)")]
