@@ -7,6 +7,7 @@ add_library(rfbCoupling STATIC
   DragLaws.cpp
   StructuredGrid.cpp
   Voidage.cpp
+  VoidageSmoother.cpp
   MinimumFluidization.cpp
   BedExpansion.cpp
   ParticleRouter.cpp

@@ -130,4 +130,60 @@ Vector3 CylindricalGrid::cellCentre(int cell) const
     return origin_ + e1_ * (r * std::cos(theta)) + e2_ * (r * std::sin(theta)) + axis_ * z;
 }
 
+namespace {
+double width(const GradedAxis& a, int i) { return a.face(i + 1) - a.face(i); }
+double centre(const GradedAxis& a, int i) { return 0.5 * (a.face(i) + a.face(i + 1)); }
+// Distance between the centres of cells i and i + 1 along an axis (the last and the first for a
+// periodic closure: half of each width).
+double spacing(const GradedAxis& a, int i)
+{
+    return i + 1 < a.cells() ? centre(a, i + 1) - centre(a, i) : 0.5 * (width(a, i) + width(a, 0));
+}
+}  // namespace
+
+std::vector<GridFace> CartesianGrid::faces(const bool periodic[3]) const
+{
+    const GradedAxis* axes[3] = {&x_, &y_, &z_};
+    const int n[3] = {x_.cells(), y_.cells(), z_.cells()};
+    std::vector<GridFace> out;
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+                const int ijk[3] = {i, j, k};
+                const int cell = i + n[0] * (j + n[1] * k);
+                for (int d = 0; d < 3; ++d) {
+                    const bool last = ijk[d] + 1 == n[d];
+                    if (last && (!periodic[d] || n[d] < 2)) continue;
+                    int next[3] = {i, j, k};
+                    next[d] = last ? 0 : ijk[d] + 1;
+                    const double area = width(*axes[(d + 1) % 3], ijk[(d + 1) % 3]) * width(*axes[(d + 2) % 3], ijk[(d + 2) % 3]);
+                    out.push_back({cell, next[0] + n[0] * (next[1] + n[1] * next[2]), area / spacing(*axes[d], ijk[d])});
+                }
+            }
+    return out;
+}
+
+std::vector<GridFace> CylindricalGrid::faces(const bool periodic[3]) const
+{
+    const int nr = radius_.cells(), nz = axial_.cells();
+    const double dtheta = 2.0 * M_PI / nTheta_;
+    auto index = [&](int i, int j, int k) { return i + nr * (j + nTheta_ * k); };
+    std::vector<GridFace> out;
+    for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < nTheta_; ++j)
+            for (int i = 0; i < nr; ++i) {
+                const double dz = width(axial_, k), dr = width(radius_, i), rc = centre(radius_, i);
+                if (i + 1 < nr)  // radial face at r_{i+1}
+                    out.push_back({index(i, j, k), index(i + 1, j, k),
+                                   radius_.face(i + 1) * dtheta * dz / spacing(radius_, i)});
+                if (nTheta_ > 1)  // the angle closes: sector j to j + 1, the last to the first
+                    out.push_back({index(i, j, k), index(i, (j + 1) % nTheta_, k), dr * dz / (rc * dtheta)});
+                if (k + 1 < nz || (periodic[2] && nz > 1))
+                    out.push_back({index(i, j, k), index(i, j, (k + 1) % nz),
+                                   0.5 * (radius_.face(i + 1) * radius_.face(i + 1) - radius_.face(i) * radius_.face(i)) *
+                                       dtheta / spacing(axial_, k)});
+            }
+    return out;
+}
+
 }  // namespace rfb

@@ -29,6 +29,13 @@ private:
     bool uniform_ = false;
 };
 
+// An interior (or periodic) face between two cells: its area over the distance between the
+// cell centres, the coefficient of a two-point flux (VoidageSmoother).
+struct GridFace {
+    int a, b;
+    double areaOverDistance;  // m
+};
+
 class StructuredGrid {
 public:
     virtual ~StructuredGrid() = default;
@@ -36,6 +43,10 @@ public:
     virtual int locate(const Vector3& point) const = 0;  // -1 outside
     virtual double cellVolume(int cell) const = 0;
     virtual Vector3 cellCentre(int cell) const = 0;
+    // Every face between two different cells, once; boundary faces (walls, inlets, outlets) have
+    // none. An axis marked periodic also joins its last cells to its first (Cartesian: x y z;
+    // cylindrical: the axial direction; the angle always closes).
+    virtual std::vector<GridFace> faces(const bool periodic[3]) const = 0;
 };
 
 class CartesianGrid : public StructuredGrid {
@@ -45,6 +56,7 @@ public:
     int locate(const Vector3& point) const override;
     double cellVolume(int cell) const override;
     Vector3 cellCentre(int cell) const override;
+    std::vector<GridFace> faces(const bool periodic[3]) const override;
 
 private:
     GradedAxis x_, y_, z_;
@@ -61,6 +73,7 @@ public:
     int locate(const Vector3& point) const override;
     double cellVolume(int cell) const override;
     Vector3 cellCentre(int cell) const override;
+    std::vector<GridFace> faces(const bool periodic[3]) const override;  // periodic[2]: axial
 
 private:
     Vector3 origin_, axis_, e1_, e2_;

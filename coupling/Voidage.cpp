@@ -21,32 +21,34 @@ const std::vector<Vector3>& dividedSphereCentroids()
     return centroids;
 }
 
+void particleVolumeParts(const StructuredGrid& grid, VoidageMethod method, const Vector3& centre, double radius,
+                         std::vector<VolumePart>& out)
+{
+    out.clear();
+    const double volume = 4.0 / 3.0 * M_PI * radius * radius * radius;
+    if (method == VoidageMethod::Centre) {
+        out.push_back({grid.locate(centre), volume});
+        return;
+    }
+    const auto& parts = dividedSphereCentroids();
+    const double partVolume = volume / static_cast<double>(parts.size());
+    for (const Vector3& offset : parts) out.push_back({grid.locate(centre + offset * radius), partVolume});
+}
+
 void depositSolidVolume(const StructuredGrid& grid, VoidageMethod method,
                         const std::vector<Vector3>& centres, const std::vector<double>& radii,
                         SolidVolumeTally& tally)
 {
     if (tally.solidVolume.empty()) tally.solidVolume.assign(grid.cellCount(), 0.0);
+    std::vector<VolumePart> parts;
     for (size_t p = 0; p < centres.size(); ++p) {
-        const double volume = 4.0 / 3.0 * M_PI * radii[p] * radii[p] * radii[p];
-        if (method == VoidageMethod::Centre) {
-            const int cell = grid.locate(centres[p]);
-            if (cell < 0) {
-                tally.outsideVolume += volume;
+        particleVolumeParts(grid, method, centres[p], radii[p], parts);
+        for (const VolumePart& part : parts) {
+            if (part.cell < 0) {
+                tally.outsideVolume += part.volume;
                 ++tally.outsideParts;
             } else {
-                tally.solidVolume[cell] += volume;
-            }
-            continue;
-        }
-        const auto& parts = dividedSphereCentroids();
-        const double partVolume = volume / static_cast<double>(parts.size());
-        for (const Vector3& offset : parts) {
-            const int cell = grid.locate(centres[p] + offset * radii[p]);
-            if (cell < 0) {
-                tally.outsideVolume += partVolume;
-                ++tally.outsideParts;
-            } else {
-                tally.solidVolume[cell] += partVolume;
+                tally.solidVolume[part.cell] += part.volume;
             }
         }
     }

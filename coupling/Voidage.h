@@ -22,6 +22,19 @@ struct SolidVolumeTally {
     long outsideParts = 0;            // particles (centre) or parts (divided) outside
 };
 
+// One piece of a particle's volume and the cell it goes to (-1: outside the grid).
+struct VolumePart {
+    int cell;
+    double volume;  // m3
+};
+
+// The pieces of one particle's volume by `method` (replacing `out`'s contents): centre, the whole
+// sphere in the cell of its centre; divided, its 24 equal parts in the cells of their centroids.
+// The one kernel of both: depositSolidVolume and cfdDemFoam (which routes the pieces to the rank
+// owning their cell) call it.
+void particleVolumeParts(const StructuredGrid& grid, VoidageMethod method, const Vector3& centre, double radius,
+                         std::vector<VolumePart>& out);
+
 // Adds the particles' volume into `tally` (sized to grid.cellCount() on first use).
 void depositSolidVolume(const StructuredGrid& grid, VoidageMethod method,
                         const std::vector<Vector3>& centres, const std::vector<double>& radii,

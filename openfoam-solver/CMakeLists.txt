@@ -101,6 +101,14 @@ foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid partic
   set_tests_properties(cfdDemFoam_bad_input_${entry} PROPERTIES LABELS integration PROCESSORS 2)
 endforeach()
 
+# The voidage smoothing (voidageSmoothingLength) in the solver: the same field on 1 and 2 ranks
+# bit for bit, the solid volume balance to round-off, a smoother field (tests/tools/smoothing_ranks.py).
+add_test(NAME cfdDemFoam_voidage_smoothing_same_on_1_and_2_ranks_and_conservative
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/smoothing_ranks.py
+          --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
+set_tests_properties(cfdDemFoam_voidage_smoothing_same_on_1_and_2_ranks_and_conservative PROPERTIES
+  LABELS integration PROCESSORS 2 TIMEOUT 300)
+
 # ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
 foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint)
   add_test(NAME cfdDemFoam_bad_input_${entry}

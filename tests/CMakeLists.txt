@@ -6,7 +6,8 @@ add_executable(rfbUnitTests
   unit/test_drag_laws.cpp
   unit/test_voidage.cpp
   unit/test_bed_expansion.cpp
-  unit/test_series_file.cpp)
+  unit/test_series_file.cpp
+  unit/test_voidage_smoother.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 # the paper's circulation estimator (rfbcoating.circulation) against hand-built series

@@ -11,7 +11,7 @@ whatever the ratio); with --tolerance it exits 1 when the ratio is off 1 by more
 the bed's voidage is not uniform (looser at the distributor wall and at the free surface,
 whose cell is partly empty) and Ergun's (1-e)^2/e^3 is steep (validation/README.md).
 
-  validation/packed_annulus_ergun.py --solver build/bin/cfdDemFoam [--voidage-method divided]
+  validation/packed_annulus_ergun.py --solver build/bin/cfdDemFoam [--voidage-method divided] [--smoothing L]
       [--nr 12] [--grading 0.5] [--u0 1.0] [--dump cases/rfb-dem/run/reduced-rotating/bed_spunup.dump]"""
 import argparse
 import math
@@ -38,6 +38,7 @@ def main():
     p.add_argument("--filter", type=float, default=0.02)
     p.add_argument("--u0", type=float, default=1.0)
     p.add_argument("--voidage-method", default="centre")
+    p.add_argument("--smoothing", type=float, default=0.0, help="voidageSmoothingLength, m (0: none)")
     p.add_argument("--nr", type=int, default=12)
     p.add_argument("--grading", type=float, default=0.5)
     p.add_argument("--tolerance", type=float, default=None, help="exit 1 when the ratio is off 1 by more")
@@ -66,6 +67,7 @@ def main():
 def properties(a):
     """couplingProperties: frozen particles, lab frame, u0 radially inward."""
     return (f"model A;\nviscous true;\ndragModel ErgunWenYu;\nvoidageMethod {a.voidage_method};\nminVoidage 0;\n"
+            f"voidageSmoothingLength {a.smoothing!r};\n"
             "grid { type cylindrical; origin (0 0 0); axis (0 1 0); reference (1 0 0); }\n"
             f"distributor {{ patch inlet; superficialVelocity {a.u0}; axis (0 1 0); swirl none; rampTime 0; }}\n"
             'particles frozen;\nfrozenCoeffs { file "$FOAM_CASE/constant/particles.dat"; }\n'
@@ -79,7 +81,8 @@ def report(case, a, r_i, e, d, count):
     ergun = (150 * MU * (1 - e) ** 2 / (e ** 3 * d ** 2) * a.u0 * R * math.log(R / r_i)
              + 1.75 * RHO * (1 - e) / (e ** 3 * d) * a.u0 ** 2 * R ** 2 * (1 / r_i - 1 / R))
     ratio = (total - freeboard) / ergun
-    print(f"{count} frozen particles, r_i {r_i:.5f} m, eps {e:.4f}, voidage {a.voidage_method}, {a.nr} cells "
+    print(f"{count} frozen particles, r_i {r_i:.5f} m, eps {e:.4f}, voidage {a.voidage_method} smoothed over "
+          f"{a.smoothing} m, {a.nr} cells "
           f"radially (grading {a.grading}), u0 {a.u0} m/s: bed drop {total - freeboard:.2f} Pa (inlet - outlet "
           f"{total:.2f}, freeboard {freeboard:.2f}), Ergun over the annulus {ergun:.2f} Pa, ratio {ratio:.4f}")
     if a.tolerance is not None and abs(ratio - 1) > a.tolerance:

@@ -47,6 +47,7 @@ def main():
     p.add_argument("--ramp", type=float, default=1.0, help="ramp duration = simulated time, s")
     p.add_argument("--filter", type=float, default=0.02)
     p.add_argument("--voidage", choices=["centre", "divided"], default="centre", help="voidage method of the run")
+    p.add_argument("--voidage-smoothing", type=float, default=0.0, help="voidage smoothing length of the run, m (0: none)")
     p.add_argument("--swirl", choices=["slip", "none", "vessel"], default="slip", help="the distributor's tangential gas velocity")
     p.add_argument("--model", choices=["A", "B"], default="A", help="gas model of the run")
     p.add_argument("--fluid-velocity", choices=["cell", "interpolated"], default="cell",
@@ -68,7 +69,7 @@ def main():
         # --umf wenyu: the ramp's end is scaled by Wen & Yu's u_mf (the default, ramp, is what this measures)
         command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", "%g" % a.G, "--umf", "wenyu",
                    "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
-                   "--voidage", a.voidage, "--swirl", a.swirl, "--model", a.model, "--fluid-velocity", a.fluid_velocity, "--steps", str(a.steps),
+                   "--voidage", a.voidage, "--voidage-smoothing", repr(a.voidage_smoothing), "--swirl", a.swirl, "--model", a.model, "--fluid-velocity", a.fluid_velocity, "--steps", str(a.steps),
                    "--run-dir", run] + (["--inviscid"] if a.inviscid else [])
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
@@ -136,7 +137,7 @@ def analyse(run, a):
     print(text)
     open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
     # machine-readable, for the case drivers' --umf ramp (written whole, then renamed)
-    result = {"G": a.G, "voidage_method": a.voidage, "swirl": a.swirl, "model": a.model, "fluid_velocity": a.fluid_velocity,
+    result = {"G": a.G, "voidage_method": a.voidage, "voidage_smoothing": a.voidage_smoothing, "swirl": a.swirl, "model": a.model, "fluid_velocity": a.fluid_velocity,
               "viscous": not a.inviscid, "steps": a.steps, "filter": r_f, "umf_ramp": reached, "umf_wenyu": umf_wy,
               "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
               "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,

@@ -28,6 +28,8 @@ Usage: Allrun [options]
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
+  --voidage-smoothing L  spread the particles' solid volume by diffusion over L m (default 0: none;
+                     coupling/VoidageSmoother.h)
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's)
   --steps N          DEM steps per CFD step (default 10)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1, as the RFB's; 0: at once)
@@ -62,7 +64,7 @@ USAGE
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
-write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0
+write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0 smoothing=0
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --case) need "$@"; caseDir="$2"; shift 2 ;;
@@ -74,6 +76,7 @@ while [[ $# -gt 0 ]]; do
         --model) need "$@"; model="$2"; shift 2 ;;
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
@@ -107,7 +110,7 @@ awk -v a="$halfAngle" 'BEGIN { exit !(a > 0 && a < 90) }' || die "--half-angle m
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=2.0 || end=5.0; }
-positive --end "$end"; integer --track-seed "$trackSeed"
+positive --end "$end"; integer --track-seed "$trackSeed"; number --voidage-smoothing "$smoothing"
 [[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.7))")
 number --coat-start "$coatStart"
 awk -v s="$coatStart" -v e="$end" 'BEGIN { exit !(s >= e) }' && echo "Allrun: warning: --coat-start $coatStart s is not before --end $end s: nothing will be coated"
@@ -197,7 +200,7 @@ inletU="type fixedValue; value uniform (0 0 0);"  # set by the solver (couplingP
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-${multiple}umf"
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 fill() {  # fill FILE: replace the @NAME@ placeholders
-    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
+    sed -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@SMOOTHING@|$smoothing|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@FBDIR@|$FBDIR|; s|@INLETU@|$inletU|" \
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@RAMP@|$ramp|" \

@@ -33,6 +33,8 @@ Usage: Allrun [options]
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
+  --voidage-smoothing L  spread the particles' solid volume by diffusion over L m (default 0: none;
+                     coupling/VoidageSmoother.h)
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's;
                      interpolated: cell-point interpolation at the particle's position)
   --steps N          DEM steps per CFD step (default 10)
@@ -59,7 +61,7 @@ Usage: Allrun [options]
 USAGE
 }
 
-resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -78,6 +80,7 @@ while [[ $# -gt 0 ]]; do
         --model) need "$@"; model="$2"; shift 2 ;;
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --filter) need "$@"; filter="$2"; shift 2 ;;
@@ -94,7 +97,7 @@ done
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
 G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
-integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"
+integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; number --voidage-smoothing "$smoothing"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$umf" == ramp || "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be ramp, annulus or wenyu, got '$umf'"
 positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
@@ -110,6 +113,7 @@ filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 positive --end "$end"
 suffix=""; [[ "$umf" != ramp ]] && suffix="-$umf"
 [[ "$fluidVelocity" != cell ]] && suffix+="-fluid$fluidVelocity"
+awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && suffix+="-smooth$smoothing"
 [[ -z "$runDir" ]] && runDir="$caseDir/run/$variant-G$G-${multiple}umf$suffix-$frame"
 [[ "$resume" == 1 ]] && resume_check "$runDir"
 [[ -z "$coatStart" ]] && coatStart=$("$PYTHON" -c "print('%g' % (float('$ramp') + 0.2))")
@@ -161,13 +165,14 @@ case "$umf" in
     ramp)
         umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
         [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
+        awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && umfCache+="-smooth$smoothing"
         # one measurement per cache entry: a second run that needs it waits for the first's
         mkdir -p "$(dirname "$umfCache")"
         exec 9> "$umfCache.lock"
         flock 9 || die "cannot lock $umfCache.lock"
         if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
             echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
-            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --filter "$filter" --swirl "$swirl" \
+            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --swirl "$swirl" \
                 --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
         fi
@@ -186,7 +191,7 @@ labFrame=0 gasOmega=$omega
 [[ "$frame" == lab ]] && { labFrame=1; gasOmega=0; }
 mkdir -p "$runDir"; runDir="$(cd "$runDir" && pwd)"
 fill() {  # fill FILE: replace the @NAME@ placeholders
-    sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
+    sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@SMOOTHING@|$smoothing|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"

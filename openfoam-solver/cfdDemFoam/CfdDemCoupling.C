@@ -11,6 +11,8 @@
 #include "ParticleRouter.h"
 #include "StructuredGrid.h"
 #include "Voidage.h"
+#include "VoidageSmoother.h"
+#include "cyclicPolyPatch.H"
 #include "interpolationCellPoint.H"
 
 namespace
@@ -106,6 +108,13 @@ CfdDemCoupling::CfdDemCoupling
     partRouter_.reset(new rfb::ParticleRouter(MPI_COMM_WORLD));
 
     buildGrid(dict.subDict("grid"));
+    const scalar smoothing = dict.lookupOrDefault<scalar>("voidageSmoothingLength", 0.0);
+    if (smoothing < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "voidageSmoothingLength " << smoothing << " must be >= 0 (m; 0: no smoothing)" << exit(FatalIOError);
+    }
+    if (smoothing > 0) buildSmoother(dict.subDict("grid"), smoothing);
 
     const word source(dict.get<word>("particles"));
     if (source == "frozen")
@@ -338,6 +347,7 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
 
     // Each structured cell must be exactly one mesh cell.
     const label nStructured = grid_->cellCount();
+    structuredOfLocal_.assign(mesh_.nCells(), -1);
     localCellOfStructured_.setSize(nStructured, -1);
     ownerOfStructured_.setSize(nStructured, -1);
     label clashes = 0;
@@ -346,6 +356,7 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
         const label s = grid_->locate(toRfb(mesh_.C()[celli]));
         if (s < 0 || localCellOfStructured_[s] >= 0) { ++clashes; continue; }
         localCellOfStructured_[s] = celli;
+        structuredOfLocal_[celli] = s;
         ownerOfStructured_[s] = Pstream::myProcNo();
     }
     Pstream::listCombineGather(ownerOfStructured_, maxEqOp<label>());
@@ -360,6 +371,38 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
             << " cells unplaced, " << missing << " grid cells without a mesh cell" << exit(FatalIOError);
     }
     Info<< "cfdDemFoam: " << type << " grid of " << nStructured << " cells matches the mesh" << endl;
+}
+
+void CfdDemCoupling::buildSmoother(const dictionary& gridDict, scalar length)
+{
+    // periodic grid axes from the mesh's cyclic patches (the slices' front and back)
+    bool periodic[3] = {false, false, false};
+    const bool cylindrical = gridDict.get<word>("type") == "cylindrical";
+    vector axis(cylindrical ? gridDict.get<vector>("axis") : vector(0, 0, 1));
+    axis /= mag(axis);
+    for (const polyPatch& patch : mesh_.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(patch)) continue;
+        const label faces = returnReduce(patch.size(), sumOp<label>());
+        vector n(patch.size() ? vector(patch.faceNormals()[0]) : vector::zero);
+        reduce(n, maxMagSqrOp<vector>());
+        if (!faces) continue;
+        n /= mag(n);
+        int across = -1;
+        if (cylindrical) { if (mag(n & axis) > 0.99) across = 2; }
+        else { for (int d = 0; d < 3; ++d) if (mag(n[d]) > 0.99) across = d; }
+        if (across < 0)
+        {
+            FatalErrorInFunction
+                << "voidageSmoothingLength: the cyclic patch " << patch.name() << " (normal " << n
+                << ") is not across an axis of the " << gridDict.get<word>("type") << " grid: the smoothing "
+                << "would not know where the volume goes" << exit(FatalError);
+        }
+        periodic[across] = true;
+    }
+    smoother_.reset(new rfb::VoidageSmoother(*grid_, length, periodic));
+    Info<< "cfdDemFoam: voidage smoothed over " << length << " m (" << smoother_->steps()
+        << " diffusion steps per coupling step, the whole grid on every rank)" << endl;
 }
 
 void CfdDemCoupling::readFrozen(const fileName& file)
@@ -437,31 +480,27 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
     routedIndex_.assign(n, -1);
     label outside = 0, routed = 0;
     double particleVolume = 0.0, outsideVolume = 0.0;
-    const bool divided = voidageMethod_ == "divided";
+    const rfb::VoidageMethod method =
+        voidageMethod_ == "divided" ? rfb::VoidageMethod::Divided : rfb::VoidageMethod::Centre;
+    std::vector<rfb::VolumePart> pieces;
     for (label i = 0; i < n; ++i)
     {
         const double* s = &state_[7*i];
         const rfb::Vector3 centre(s[0], s[1], s[2]);
         const int cell = grid_->locate(centre);
-        const double radius = 0.5*s[6];
         const double volume = constant::mathematical::pi/6.0*s[6]*s[6]*s[6];
         particleVolume += volume;
         if (cell < 0) { ++outside; outsideVolume += volume; continue; }
         routedIndex_[i] = routed++;
         records.insert(records.end(), {double(cell), s[3], s[4], s[5], s[6], s[0], s[1], s[2]});
         destinations.push_back(ownerOfStructured_[cell]);
-        if (!divided)
+        // the voidage kernel of coupling/Voidage.h; each piece goes to the rank owning its cell
+        rfb::particleVolumeParts(*grid_, method, centre, 0.5*s[6], pieces);
+        for (const rfb::VolumePart& piece : pieces)
         {
-            parts.insert(parts.end(), {double(cell), volume});
-            partDestinations.push_back(ownerOfStructured_[cell]);
-            continue;
-        }
-        for (const rfb::Vector3& offset : rfb::dividedSphereCentroids())
-        {
-            const int partCell = grid_->locate(centre + offset*radius);
-            if (partCell < 0) { outsideVolume += volume/24.0; continue; }  // counted, not lost
-            parts.insert(parts.end(), {double(partCell), volume/24.0});
-            partDestinations.push_back(ownerOfStructured_[partCell]);
+            if (piece.cell < 0) { outsideVolume += piece.volume; continue; }  // counted, not lost
+            parts.insert(parts.end(), {double(piece.cell), piece.volume});
+            partDestinations.push_back(ownerOfStructured_[piece.cell]);
         }
     }
     outsideParticles_ = returnReduce(outside, sumOp<label>());
@@ -524,6 +563,16 @@ void CfdDemCoupling::evolve
     // Voidage from the solid volume each cell received.
     scalarField solid(mesh_.nCells(), 0.0);
     for (size_t k = 0; k < receivedCell_.size(); ++k) solid[receivedCell_[k]] += receivedVolume_[k];
+    if (smoother_)
+    {
+        // the whole grid's solid volume on every rank (each cell is one rank's: a sum of one
+        // value and zeros, exact), spread the same way everywhere: any rank count, one result
+        std::vector<double> global(grid_->cellCount(), 0.0);
+        forAll(solid, celli) global[structuredOfLocal_[celli]] = solid[celli];
+        MPI_Allreduce(MPI_IN_PLACE, global.data(), static_cast<int>(global.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        smoother_->smooth(global);
+        forAll(solid, celli) solid[celli] = global[structuredOfLocal_[celli]];
+    }
     const scalarField& V = mesh_.V();
     label bounded = 0;
     scalarField& eps = voidage.primitiveFieldRef();

@@ -31,6 +31,7 @@ Description
 namespace rfb
 {
 class StructuredGrid;
+class VoidageSmoother;
 class ParticleRouter;
 class MomentumExchange;
 class LiggghtsHost;
@@ -89,6 +90,7 @@ public:
 
 private:
     void buildGrid(const dictionary& gridDict);
+    void buildSmoother(const dictionary& gridDict, scalar length);
     void readFrozen(const fileName& file);
     void readFrozenRestart(const fileName& restart, const fileName& caseDir);
     std::vector<rfb::ExchangeParticle> exchangeParticles() const;
@@ -103,6 +105,8 @@ private:
     scalar minVoidage_;
     std::unique_ptr<rfb::StructuredGrid> grid_;
     labelList localCellOfStructured_;
+    std::vector<int> structuredOfLocal_;
+    std::unique_ptr<rfb::VoidageSmoother> smoother_;  // voidageSmoothingLength > 0
     labelList ownerOfStructured_;
     std::unique_ptr<rfb::ParticleRouter> router_;
     std::unique_ptr<rfb::ParticleRouter> partRouter_;

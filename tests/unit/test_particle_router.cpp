@@ -61,13 +61,17 @@ TEST(ParticleRouter, voidage_is_conserved_to_round_off_for_any_rank_count)
     std::vector<double> records;
     std::vector<int> owners;
     double outside = 0.0;
-    for (const auto& c : centres)
-        for (const auto& offset : rfb::dividedSphereCentroids()) {
-            const int cell = grid.locate(c + offset * radius);
-            if (cell < 0) { outside += partVolume; continue; }
-            records.insert(records.end(), {double(cell), partVolume});
-            owners.push_back(cell % ranks);
+    std::vector<rfb::VolumePart> pieces;
+    for (const auto& c : centres) {
+        // the solver's kernel (coupling/Voidage.h): the 24 parts of the divided method
+        rfb::particleVolumeParts(grid, rfb::VoidageMethod::Divided, c, radius, pieces);
+        for (const auto& piece : pieces) {
+            EXPECT_DOUBLE_EQ(piece.volume, partVolume);
+            if (piece.cell < 0) { outside += piece.volume; continue; }
+            records.insert(records.end(), {double(piece.cell), piece.volume});
+            owners.push_back(piece.cell % ranks);
         }
+    }
     rfb::ParticleRouter router(MPI_COMM_WORLD);
     const std::vector<double> got = router.send(records, 2, owners);
     std::vector<double> solid(grid.cellCount(), 0.0);
