@@ -109,6 +109,13 @@ add_test(NAME cfdDemFoam_voidage_smoothing_same_on_1_and_2_ranks_and_conservativ
 set_tests_properties(cfdDemFoam_voidage_smoothing_same_on_1_and_2_ranks_and_conservative PROPERTIES
   LABELS integration PROCESSORS 2 TIMEOUT 300)
 
+# A diverging run (an empty vessel with swirl slip) stops with a message naming the part of the step
+# and the time, exit 3, not a signal (openfoam-solver/cfdDemFoam/FloatingPointReport.H).
+add_test(NAME cfdDemFoam_divergence_stops_with_a_message
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/divergence_message.py
+          --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
+set_tests_properties(cfdDemFoam_divergence_stops_with_a_message PROPERTIES LABELS integration TIMEOUT 600)
+
 # ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
 foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint)
   add_test(NAME cfdDemFoam_bad_input_${entry}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -556,6 +557,7 @@ void CfdDemCoupling::evolve
         host_->run(demStepsPerCfdStep_);
         host_->particles(state_);
         demSeconds_ += secondsSince(start);
+        checkParticlesFinite();
     }
     const auto start = std::chrono::steady_clock::now();
     locateAndRoute(U);
@@ -621,6 +623,31 @@ void CfdDemCoupling::evolve
     couplingSeconds_ += secondsSince(start);
 }
 
+void CfdDemCoupling::checkParticlesFinite() const
+{
+    // A particle whose position, velocity or size is not finite (the DEM diverged: a time step
+    // too large for the contact stiffness, an overlap blown up) would put NaN into the voidage
+    // and the gas: found here, at once, with the particle and the step, and never passed on.
+    const label n = state_.size()/7;
+    label bad = -1;
+    for (label i = 0; i < n && bad < 0; ++i)
+    {
+        for (int c = 0; c < 7; ++c) if (!std::isfinite(state_[7*i + c])) { bad = i; break; }
+    }
+    if (returnReduce(bad >= 0 ? 1 : 0, sumOp<label>()) == 0) return;
+    if (bad >= 0)
+    {
+        const double* s = &state_[7*bad];
+        Pout<< "cfdDemFoam: particle " << (host_ ? host_->tag(bad) : bad) << ": position (" << s[0] << " " << s[1]
+            << " " << s[2] << "), velocity (" << s[3] << " " << s[4] << " " << s[5] << "), diameter " << s[6] << endl;
+    }
+    FatalErrorInFunction
+        << "a particle's position, velocity or diameter is not finite after the DEM steps to time "
+        << mesh_.time().timeName() << (host_ ? " (DEM step " + std::to_string(host_->step()) + ")" : std::string())
+        << ", particle named above: the DEM diverged. Check demTimeStep against the contact time "
+        << "(paper: dt < T_d / 10) and the largest overlap" << exit(FatalError);
+}
+
 void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& p)
 {
     const auto start = std::chrono::steady_clock::now();
@@ -655,11 +682,31 @@ void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& 
     if (host_)
     {
         std::vector<double> forces(state_.size()/7*3, 0.0);
+        label bad = -1;
         for (size_t i = 0; i < routedIndex_.size(); ++i)
         {
             const int r = routedIndex_[i];
             if (r < 0) continue;  // outside the mesh: no gas, no force (counted in report)
             forces[3*i] = back[3*r]; forces[3*i + 1] = back[3*r + 1]; forces[3*i + 2] = back[3*r + 2];
+            if (bad < 0 && !(std::isfinite(forces[3*i]) && std::isfinite(forces[3*i + 1]) && std::isfinite(forces[3*i + 2])))
+            {
+                bad = i;
+            }
+        }
+        // a non-finite force would be integrated into every particle it touches: stop here
+        if (returnReduce(bad >= 0 ? 1 : 0, sumOp<label>()) > 0)
+        {
+            if (bad >= 0)
+            {
+                const double* x = &state_[7*bad];
+                Pout<< "cfdDemFoam: the gas force on particle " << host_->tag(bad) << " at (" << x[0] << " "
+                    << x[1] << " " << x[2] << ") is (" << forces[3*bad] << " " << forces[3*bad + 1] << " "
+                    << forces[3*bad + 2] << ")" << endl;
+            }
+            FatalErrorInFunction
+                << "a gas force on the particles is not finite at time " << mesh_.time().timeName()
+                << " (the particle is named above): the gas solve diverged or a cell's voidage is 0; check the "
+                << "CFD time step (demTimeStep x demStepsPerCfdStep) against the gas Courant number" << exit(FatalError);
         }
         host_->setForces(forces);
     }

@@ -95,6 +95,7 @@ private:
     void readFrozenRestart(const fileName& restart, const fileName& caseDir);
     std::vector<rfb::ExchangeParticle> exchangeParticles() const;
     void locateAndRoute(const volVectorField& U);
+    void checkParticlesFinite() const;
 
     const fvMesh& mesh_;
     scalar rho_;

@@ -63,6 +63,8 @@ void LiggghtsHost::command(const std::string& line)
 
 int LiggghtsHost::count() const { return lmp_->atom->nlocal; }
 
+long LiggghtsHost::tag(int i) const { return static_cast<long>(lmp_->atom->tag[i]); }
+
 long LiggghtsHost::globalCount() const { return static_cast<long>(lmp_->atom->natoms); }
 
 void LiggghtsHost::particles(std::vector<double>& state) const

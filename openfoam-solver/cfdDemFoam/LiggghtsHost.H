@@ -40,6 +40,8 @@ public:
     // Local particles: x y z vx vy vz d per particle, in LIGGGHTS' local order.
     void particles(std::vector<double>& state) const;
     int count() const;
+    // LIGGGHTS' id of local particle i (for messages).
+    long tag(int i) const;
     long globalCount() const;
 
     // Fluid force on each local particle (3 per particle, same order as particles());

@@ -22,6 +22,7 @@ Description
 #include "pimpleControl.H"
 #include "CfdDemCoupling.H"
 #include "SeriesFile.h"
+#include "FloatingPointReport.H"
 
 int main(int argc, char *argv[])
 {
@@ -48,6 +49,8 @@ int main(int argc, char *argv[])
                 "mpirun -np " << ranks << " cfdDemFoam -parallel (after decomposePar)" << exit(FatalError);
         }
     }
+
+    rfb::installFloatingPointReport();  // after OpenFOAM's trap (argList): says where it stopped
 
     #include "createTime.H"
     #include "createMesh.H"
@@ -100,11 +103,13 @@ int main(int argc, char *argv[])
     {
         ++runTime;
 
+        rfb::setFloatingPointContext("the DEM steps, the voidage or the drag coefficients", runTime.value(), runTime.timeIndex());
         particles.evolve(voidage, Ksl, Us, U);
         setDistributorInflow();  // u0/eps on the face: after the voidage update
         voidagef = fvc::interpolate(voidage);
         phiEps = voidagef*phi;
 
+        rfb::setFloatingPointContext("the gas solve (momentum, pressure)", runTime.value(), runTime.timeIndex());
         while (pimple.loop())
         {
             #include "UEqn.H"
@@ -115,7 +120,9 @@ int main(int argc, char *argv[])
             }
         }
 
+        rfb::setFloatingPointContext("the forces on the particles", runTime.value(), runTime.timeIndex());
         particles.applyForces(U, p);
+        rfb::setFloatingPointContext("the outputs", runTime.value(), runTime.timeIndex());
 
         if (fromPatch >= 0 && toPatch >= 0)
         {
