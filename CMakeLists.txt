@@ -13,6 +13,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(RFB_WITH_LIGGGHTS "Build the LIGGGHTS plugin (needs Debian's libliggghts-dev)" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on our code (docs/sanitizers.md): a separate build
+# folder, e.g. cmake -S . -B build-asan -DRFB_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+option(RFB_SANITIZE "Build with -fsanitize=address,undefined (our code; Debian's libraries are not instrumented)" OFF)
+if(RFB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- dependencies: every failure names the Debian package that provides the missing piece
 find_package(MPI COMPONENTS CXX)
