@@ -89,15 +89,18 @@ resume_check() {  # resume_check RUNDIR: --resume needs a run folder with a comp
     why=$("$PYTHON" -m rfbcoating.checkpoint latest "$1" 2>&1 >/dev/null) || die "--resume: ${why#checkpoint: error: }"
 }
 
-resume_run() {  # resume_run STAGE RUNDIR FILE...: --resume of a coupled driver. The case files these
-    # options give (made in STAGE) must equal the FILEs the run in RUNDIR was started with (else the
-    # run would continue with other physics); the run is then taken back to its last complete
-    # checkpoint (rfbcoating.checkpoint: later time folders, dump samples and end-of-run files go,
-    # the logs are kept as *.until-<T>), and STAGE's controlDict (the new --end), started at that
-    # time, replaces the run's. Sets resumeTime.
-    local stage="$1" run="$2" f
-    shift 2
+resume_run() {  # resume_run RUNDIR FILE...: --resume of a coupled driver. The case files these
+    # options give (the driver's make_case, into a scratch folder) must equal the FILEs the run in
+    # RUNDIR was started with (else the run would continue with other physics); the run is then
+    # taken back to its last complete checkpoint (rfbcoating.checkpoint: later time folders, dump
+    # samples and end-of-run files go, the logs are kept as *.until-<T>), and the new controlDict
+    # (the new --end), started at that time, replaces the run's. Sets resumeTime.
+    local run="$1" f
+    shift
     [[ -d "$run/system" ]] || die "--resume: $run holds no run (no system/ folder): start it without --resume"
+    stage="$(mktemp -d)"
+    trap 'rm -rf "$stage"' EXIT
+    make_case "$stage"
     for f in "$@"; do
         cmp -s "$stage/$f" "$run/$f" || die "--resume: $run was started with other options or an older case template:" \
             "its $f differs from what these options give ($(diff "$run/$f" "$stage/$f" 2>&1 | grep '^[<>]' | head -2 | tr '\n' ' '));" \
@@ -107,4 +110,5 @@ resume_run() {  # resume_run STAGE RUNDIR FILE...: --resume of a coupled driver.
     "$PYTHON" -m rfbcoating.checkpoint prepare "$run" | sed 's/^checkpoint:/Allrun:/' || exit 2
     sed "s|^startTime .*|startTime       $resumeTime;|" "$stage/system/controlDict" > "$run/system/controlDict.tmp" &&
         mv "$run/system/controlDict.tmp" "$run/system/controlDict" || die "cannot write $run/system/controlDict"
+    rm -rf "$stage"
 }

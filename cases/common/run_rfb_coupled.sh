@@ -206,11 +206,7 @@ make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     "$PYTHON" "$COMMON/choose_tracked.py" "$bedDump" "$trackSeed" "$1/DEM/tracked.in" || die "could not choose the tracked particles"
 }
 if [[ "$resume" == 1 ]]; then
-    stage="$(mktemp -d)"
-    trap 'rm -rf "$stage"' EXIT
-    make_case "$stage"
-    resume_run "$stage" "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
-    rm -rf "$stage"
+    resume_run "$runDir" constant/couplingProperties system/decomposeParDict DEM/in.liggghts DEM/tracked.in
 else
     rm -rf "$runDir"/{0,constant,system,DEM,processor*,postProcessing,VTK,VTK-particles,checkpoints,[0-9]*} \
            "$runDir"/{log.*,screen.liggghts,summary.txt,*.png}  # nothing of an earlier run may pass for this one's

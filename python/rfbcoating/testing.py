@@ -31,6 +31,16 @@ def work_folder(keep, prefix):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def replace_in(path, old, new):
+    """Replace old (which must be there) by new in the file at path; exits the check naming the
+    file when old is missing (the template it edits changed)."""
+    text = open(path).read()
+    if old not in text:
+        sys.exit(f"{path}: '{old}' not found (the template changed?)")
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
+
+
 def run_logged(command, env, log, timeout=900):
     """stdout of command (env: its environment, None for ours), its output kept in the file log;
     exits the check with the tail of that output when the command fails."""

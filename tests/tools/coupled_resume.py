@@ -34,18 +34,10 @@ import sys
 import time
 
 from rfbcoating import checkpoint, mpi
-from rfbcoating.testing import run_logged as run, work_folder
+from rfbcoating.testing import replace_in, run_logged as run, work_folder
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 COMMON = os.path.join(ROOT, "cases", "common")
-
-
-def replace_in(path, old, new):
-    text = open(path).read()
-    if old not in text:
-        sys.exit(f"{path}: '{old}' not found (the template changed?)")
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 def rows_past(case, t):

@@ -37,7 +37,7 @@ import sys
 
 from rfbcoating import mpi
 from rfbcoating.openfoam import read_field
-from rfbcoating.testing import run_logged as run, work_folder
+from rfbcoating.testing import replace_in, run_logged as run, work_folder
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
@@ -86,15 +86,6 @@ def terminal_slip(model, eps, d, mu, grad_p, weight):
 
 def cell_of(z):
     return int(z // CELL)
-
-
-def replace_in(path, old, new):
-    """Replace old (which must be there) by new in the file at path."""
-    text = open(path).read()
-    if old not in text:
-        sys.exit(f"{path}: '{old}' not found (the template changed?)")
-    with open(path, "w") as f:
-        f.write(text.replace(old, new))
 
 
 def write_case(case, model, scenario, u0):
