@@ -92,7 +92,7 @@ set_tests_properties(rfb_reduced_coupled_lab_frame_drop_carries_the_fluidized_be
   TIMEOUT 900)
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
-foreach(entry model dragModel voidageMethod minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega slipVesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)
+foreach(entry model dragModel voidageMethod voidageSmoothingLength minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega slipVesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}

@@ -24,6 +24,8 @@ CASES = [
     (RFB, ["--half-angle", "95"], "--half-angle must be in (0, 90), got '95'"),
     (RFB, ["--track-seed", "x"], "--track-seed expects a positive integer, got 'x'"),
     (RFB, ["--fluid-velocity", "nodal"], "--fluid-velocity must be cell or interpolated, got 'nodal'"),
+    (RFB, ["--voidage-smoothing", "-1"], "--voidage-smoothing expects a non-negative number, got '-1'"),
+    (FB, ["--voidage-smoothing", "wide"], "--voidage-smoothing expects a non-negative number, got 'wide'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
     # --resume needs the run folder and a complete checkpoint in it (checked before anything runs)

@@ -26,6 +26,8 @@ CASES = {
     "particles": ("particles       frozen;", "particles       gas;", "particles gas is unknown; valid: frozen liggghts"),
     "swirl": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl spin; }",
               "swirl spin is unknown; valid: none vessel slip"),
+    "voidageSmoothingLength": ("minVoidage      0;", "minVoidage      0;\nvoidageSmoothingLength -0.001;",
+                               "voidageSmoothingLength -0.001 must be >= 0"),
     "superficialVelocity": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity -1; axis (0 0 1); }",
                             "superficialVelocity -1 must be > 0"),
     "distributorAxis": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 0); }",
