@@ -140,7 +140,8 @@ endforeach()
 
 # 5 %: the final statistics of the continued run differ from the uninterrupted run's by 0.15-0.29 %
 # (measured, 2026-12-15: the restart's last-bit difference grown by the bed's chaos over 0.15 s);
-# a continued run that lost its coating state or its spray clock is off by tens of %.
+# a continued run that lost its coating state would restart C_m from 0 halfway through the coating
+# (not built in as a fault: an estimate, not a measurement).
 add_test(NAME coupled_resume_rfb_reduced_no_gap_no_duplicate
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coupled_resume.py --mode driver --tolerance 0.05)
 set_tests_properties(coupled_resume_rfb_reduced_no_gap_no_duplicate PROPERTIES LABELS integration TIMEOUT 1500)
