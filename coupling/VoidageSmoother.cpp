@@ -8,7 +8,7 @@
 namespace rfb {
 
 VoidageSmoother::VoidageSmoother(const StructuredGrid& grid, double length, const bool periodic[3])
-    : faces_(grid.faces(periodic)), length_(length), dtau_(0), steps_(0)
+    : faces_(grid.faces(periodic)), dtau_(0), steps_(0)
 {
     if (!(length > 0)) throw std::invalid_argument("smoothing length must be > 0, got " + std::to_string(length));
     volume_.resize(grid.cellCount());

@@ -31,12 +31,10 @@ public:
     void smooth(std::vector<double>& solidVolume) const;
 
     int steps() const { return steps_; }
-    double length() const { return length_; }
 
 private:
     std::vector<GridFace> faces_;
     std::vector<double> volume_;
-    double length_;
     double dtau_;
     int steps_;
 };

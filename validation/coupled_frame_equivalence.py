@@ -20,7 +20,6 @@ statistics are evaluated and written, but short runs show no trend; only a faile
   validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--quick]"""
 import csv
 import json
-import math
 import os
 import sys
 

@@ -25,7 +25,6 @@ percentile of the centre heights).
 import argparse
 import csv
 import json
-import math
 import os
 import re
 

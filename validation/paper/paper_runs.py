@@ -168,7 +168,7 @@ def operating_point(folder, t_from=0.5):
     weight = 0.6 * (1373 - 1.205) * omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2
     rows = [l.split() for l in open(os.path.join(folder, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
     t = np.array([float(r[0]) for r in rows]); dp = np.array([float(r[1]) for r in rows])
-    near, dt = [], case_value(folder, "demTimeStep")
+    near = []
     filter_radius = case_value(folder, "filterRadius")
     for step, name in sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
                              if f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
