@@ -12,7 +12,8 @@ add_library(rfbCoupling STATIC
   BedExpansion.cpp
   ParticleRouter.cpp
   MomentumExchange.cpp
-  SeriesFile.cpp)
+  SeriesFile.cpp
+  StabilityLimits.cpp)
 target_include_directories(rfbCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # MPI is not an engine: the router moves particle records between ranks.
 target_link_libraries(rfbCoupling PUBLIC MPI::MPI_CXX)

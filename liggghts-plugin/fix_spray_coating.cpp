@@ -150,7 +150,7 @@ void FixSprayCoating::parse(int narg, char **arg)
     error->all(FLERR, (std::string("Illegal fix spray/coating command: expected 'cone' first (usage: "
                                    "fix ID group spray/coating ") + usageCone +
                        " [frame FRAME-ID] [model residence | model flux RATE | model shadow RATE NRAYS]"
-                       " [start T] [file FILE every N])").c_str());
+                       " [start T] [clock T0] [file FILE every N])").c_str());
   parser.keyword();
   const ConeInput cone = parseCone(parser);
   try {
@@ -181,6 +181,13 @@ void FixSprayCoating::parse(int narg, char **arg)
       // the spray is opened once the bed is fluidized, not while the gas ramps up
       start_ = parser.number(key, "start T (s, on the fix's clock: the time column of its file)");
       if (start_ < 0.0) parser.fail(key, "must be >= 0 (s)");
+    } else if (strcmp(key, "clock") == 0) {
+      // LIGGGHTS 3.8 does not keep the simulation time in restart files: after read_restart it
+      // is step x dt, wrong by the ratio of the time steps when the run's dt is not the one the
+      // restart was made with (the spray of a coupled run at --dem-dt 3e-5 from a bed spun up at
+      // 1.5e-5 opened at once). The caller, who knows the bed's time, gives it here.
+      clock_ = parser.number(key, "clock T0 (s: the fix's clock when it is defined)");
+      if (clock_ < 0.0) parser.fail(key, "must be >= 0 (s)");
     } else if (strcmp(key, "file") == 0) {
       fileName_ = parser.word(key, "file FILE every N");
       const char *every = parser.word(key, "file FILE every N");
@@ -188,7 +195,7 @@ void FixSprayCoating::parse(int narg, char **arg)
         parser.fail(key, std::string("expects 'every N' after the file name, got '") + every + "'");
       fileEvery_ = static_cast<int>(parser.integer("every", "file FILE every N", 1));
     } else {
-      parser.fail(key, "is unknown (known after the cone: frame model start file)");
+      parser.fail(key, "is unknown (known after the cone: frame model start clock file)");
     }
   }
   if (model_ == SHADOW) shadow_.reset(new rfb::SprayShadow(cone_, rays_));

@@ -8,6 +8,7 @@
 #include "fix_cfd_force.h"
 #include "fix_rotating_frame.h"
 #include "fix_spray_coating.h"
+#include "fix_stability_guard.h"
 #include "lammps.h"
 #include "modify.h"
 
@@ -52,7 +53,7 @@ std::vector<LAMMPS*>& trackedInstances()
     return instances;
 }
 
-const char* const names[] = {"rotating/frame", "spray/coating", "cfd/force", nullptr};
+const char* const names[] = {"rotating/frame", "spray/coating", "cfd/force", "stability/guard", nullptr};
 
 }  // namespace
 
@@ -65,6 +66,7 @@ void registerStyles(LAMMPS* lmp)
     (*map)["rotating/frame"] = &createFix<LAMMPS_NS::FixRotatingFrame>;
     (*map)["spray/coating"] = &createFix<LAMMPS_NS::FixSprayCoating>;
     (*map)["cfd/force"] = &createFix<LAMMPS_NS::FixCfdForce>;
+    (*map)["stability/guard"] = &createFix<LAMMPS_NS::FixStabilityGuard>;
 }
 
 bool stylesRegistered(LAMMPS* lmp)

@@ -92,7 +92,7 @@ set_tests_properties(rfb_reduced_coupled_lab_frame_drop_carries_the_fluidized_be
   TIMEOUT 900)
 
 # Bad couplingProperties entries: a clear error naming the entry, non-zero exit, no crash.
-foreach(entry model dragModel voidageMethod voidageSmoothingLength minVoidage fluidVelocity grid particles frozenFile swirl vesselOmega slipVesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)
+foreach(entry model dragModel voidageMethod voidageSmoothingLength minVoidage maxCo fluidVelocity grid particles frozenFile swirl vesselOmega slipVesselOmega superficialVelocity distributorAxis distributorDirection overfilledCell noParallel)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}
@@ -117,7 +117,7 @@ add_test(NAME cfdDemFoam_divergence_stops_with_a_message
 set_tests_properties(cfdDemFoam_divergence_stops_with_a_message PROPERTIES LABELS integration TIMEOUT 600)
 
 # ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
-foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint)
+foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint lostParticle)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}

@@ -7,7 +7,8 @@ add_executable(rfbUnitTests
   unit/test_voidage.cpp
   unit/test_bed_expansion.cpp
   unit/test_series_file.cpp
-  unit/test_voidage_smoother.cpp)
+  unit/test_voidage_smoother.cpp
+  unit/test_stability_limits.cpp)
 target_link_libraries(rfbUnitTests PRIVATE rfbCoupling GTest::gtest GTest::gtest_main)
 gtest_discover_tests(rfbUnitTests PROPERTIES LABELS unit)
 # the paper's circulation estimator (rfbcoating.circulation) against hand-built series
@@ -78,6 +79,12 @@ set_tests_properties(coupled_frame_equivalence_pipeline_quick PROPERTIES LABELS 
 add_test(NAME fb_dpmfoam_compare_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/fb_dpmfoam_compare.py --quick)
 set_tests_properties(fb_dpmfoam_compare_pipeline_quick PROPERTIES LABELS validation TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The stability map (validation/stability_map.py); quick: three 0.02 s runs: the paper's point is
+# stable, dt = 0.4 T_d is not, and the stability guard in stop mode stops it with its message.
+add_test(NAME stability_map_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/stability_map.py --quick)
+set_tests_properties(stability_map_quick PROPERTIES LABELS validation TIMEOUT 900 RUN_SERIAL TRUE)
 
 # DEM benchmarks (docs/verification-dem.md): the contact-law and frame benchmark gtests rerun with
 # CSV output and plotted; quick mode (coarser incidence sweep) into the build folder.

@@ -21,6 +21,37 @@ number() {  # number NAME VALUE: a plain non-negative decimal (1, 1.5, .5, 1e-3)
 positive() { number "$1" "$2"; awk -v v="$2" 'BEGIN { exit !(v > 0) }' || die "$1 must be > 0, got '$2'"; }
 integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, got '$2'"; }
 
+# The DEM numerics options of both coupled drivers: dem_numerics_usage prints their help,
+# dem_numerics_option OPTION VALUE takes one, dem_numerics_finish (after the parse) checks them
+# and sets dt (s), kn (N/m) and guardsWarnOnly (0|1) for the case files.
+demDt="" kn="" guards=stop
+dem_numerics_usage() {
+    cat <<USAGE
+  --dem-dt DT        DEM time step in s (default: the paper's 1.5e-5, cases/common/paper_dem.in)
+  --kn K             normal spring stiffness in N/m at the same restitution (default: the paper's
+                     5000); the bed the run starts from was settled with the paper's
+  --guards stop|warn fix stability/guard (time step against T_d, overlaps): stop a run past its
+                     limits (default), or only warn (validation/stability_map.py maps what happens)
+USAGE
+}
+dem_numerics_option() {
+    case "$1" in
+        --dem-dt) demDt="$2" ;;
+        --kn) kn="$2" ;;
+        --guards) guards="$2" ;;
+    esac
+}
+dem_numerics_finish() {
+    [[ -n "$demDt" ]] && positive --dem-dt "$demDt"
+    [[ -n "$kn" ]] && positive --kn "$kn"
+    [[ "$guards" == stop || "$guards" == warn ]] || die "--guards must be stop or warn, got '$guards'"
+    dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
+    [[ -n "$demDt" ]] && dt="$demDt"
+    [[ -n "$kn" ]] || kn=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['kn']))")
+    guardsWarnOnly=0; [[ "$guards" == warn ]] && guardsWarnOnly=1
+    return 0
+}
+
 mpi_launch() {  # mpi_launch N: sets the array launch to the command prefix that starts N MPI ranks
     command -v "$MPIEXEC" >/dev/null ||
         die "--np $1 needs the MPI launcher '$MPIEXEC' (apt-get install openmpi-bin, or set RFB_MPIEXEC)"

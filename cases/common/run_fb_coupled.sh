@@ -32,6 +32,7 @@ Usage: Allrun [options]
                      coupling/VoidageSmoother.h)
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's)
   --steps N          DEM steps per CFD step (default 10)
+$(dem_numerics_usage)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1, as the RFB's; 0: at once)
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
                      bed_settled.restart of the settle folder, made when missing or when its
@@ -79,6 +80,7 @@ while [[ $# -gt 0 ]]; do
         --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
+        --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --settle) need "$@"; settle="$2"; shift 2 ;;
@@ -130,7 +132,7 @@ if [[ "$np" -gt 1 ]]; then
     mpi_launch "$np"
     for tool in decomposePar reconstructPar; do command -v "$tool" >/dev/null || die "$tool (OpenFOAM) not on PATH"; done
 fi
-dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
+dem_numerics_finish  # dt, kn, guardsWarnOnly
 if [[ "$variant" == full ]]; then
     depth=$("$PYTHON" -c "from rfbcoating import params as p; print(p.read()['depth0'])"); periodic=0
 else depth="$sliceDepth"; periodic=1; fi
@@ -204,7 +206,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@RAMP@|$ramp|" \
-        -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+        -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|; s|@KN@|$kn|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
 }
 settledDump="$(dirname "$restart")/bed_settled.dump"
 [[ -f "$settledDump" ]] || die "$settledDump (the settled bed's particles) not found next to the restart"
@@ -246,6 +248,7 @@ fluid_velocity=$fluidVelocity
 steps=$steps
 ramp=$ramp
 dt=$dt
+kn=$kn
 cone_height=$coneHeight
 half_angle=$halfAngle
 plenum=$plenum

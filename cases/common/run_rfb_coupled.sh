@@ -38,6 +38,10 @@ Usage: Allrun [options]
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's;
                      interpolated: cell-point interpolation at the particle's position)
   --steps N          DEM steps per CFD step (default 10)
+$(dem_numerics_usage)
+  --radial-cells N   gas cells across the annulus (default 12, the paper's); --grading G the radial
+                     width of the cell at the wall over that at the filter (default 0.5: finer at
+                     the wall, where the bed is); --tangential-cells N, a multiple of 3 (default 30)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1; 0: at once)
   --swirl slip|none|vessel  tangential gas velocity at the distributor: slip (default): that of the
                      cell next to it, the paper's "slip wall" (docs/design.md#gas-path); none: at rest
@@ -61,7 +65,7 @@ Usage: Allrun [options]
 USAGE
 }
 
-smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -83,6 +87,10 @@ while [[ $# -gt 0 ]]; do
         --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
+        --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
+        --radial-cells) need "$@"; radialCells="$2"; shift 2 ;;
+        --tangential-cells) need "$@"; tangentialCells="$2"; shift 2 ;;
+        --grading) need "$@"; grading="$2"; shift 2 ;;
         --filter) need "$@"; filter="$2"; shift 2 ;;
         --frame) need "$@"; frame="$2"; shift 2 ;;
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
@@ -98,6 +106,9 @@ done
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
 G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
 integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; number --voidage-smoothing "$smoothing"
+dem_numerics_finish
+integer --radial-cells "$radialCells"; integer --tangential-cells "$tangentialCells"; positive --grading "$grading"
+(( tangentialCells % 3 == 0 )) || die "--tangential-cells must be a multiple of 3 (three 120-degree blocks), got '$tangentialCells'"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$umf" == ramp || "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be ramp, annulus or wenyu, got '$umf'"
 positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
@@ -152,7 +163,6 @@ if [[ -n "$bedG" ]] && awk -v a="$bedG" -v b="$G" 'BEGIN { exit !(a != b) }'; th
 fi
 
 omega=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.omega_for_G($G)))")
-dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
 bedDump="$(dirname "$restart")/bed_spunup.dump"
 [[ -f "$bedDump" ]] || die "$bedDump (the spun-up bed's particles) not found next to the restart"
 if [[ -z "$coneHeight" ]]; then  # the paper's: the packed inner bed radius, measured on the spun-up bed
@@ -194,7 +204,8 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@SMOOTHING@|$smoothing|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" "$1"
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
+        -e "s|@KN@|$kn|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"
@@ -214,7 +225,8 @@ else
     mkdir -p "$runDir/postProcessing" "$runDir/VTK-particles"
     demMeshArgs=(--dir "$runDir/constant/demMeshes" --depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && demMeshArgs+=(--periodic)
     "$PYTHON" "$ROOT/cases/rfb-dem/make_meshes.py" "${demMeshArgs[@]}" > /dev/null || die "make_meshes.py failed"
-    meshArgs=(--depth "$depth" --filter "$filter"); [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
+    meshArgs=(--depth "$depth" --filter "$filter" --nr "$radialCells" --ntheta "$tangentialCells" --grading "$grading")
+    [[ "$periodic" == 1 ]] && meshArgs+=(--periodic --nz 1)
     "$PYTHON" "$COMMON/rfb_mesh.py" "$runDir" "${meshArgs[@]}"
     blockMesh -case "$runDir" > "$runDir/log.blockMesh" 2>&1 || die "blockMesh failed: see $runDir/log.blockMesh"
 fi

@@ -557,6 +557,7 @@ void CfdDemCoupling::evolve
         host_->run(demStepsPerCfdStep_);
         host_->particles(state_);
         demSeconds_ += secondsSince(start);
+        checkParticlesKept();
         checkParticlesFinite();
     }
     const auto start = std::chrono::steady_clock::now();
@@ -621,6 +622,24 @@ void CfdDemCoupling::evolve
     Ksl.correctBoundaryConditions();
     Us.correctBoundaryConditions();
     couplingSeconds_ += secondsSince(start);
+}
+
+void CfdDemCoupling::checkParticlesKept()
+{
+    // LIGGGHTS deletes a particle that leaves a non-periodic box without a word (its lost-atom
+    // check runs only at thermo output): the gas would go on without its volume and its drag.
+    // A diverged DEM (a time step too long for the springs) blows the bed apart this way within
+    // a few steps, before any overlap grows. More particles (an insertion) are taken as they come.
+    const label count = returnReduce(label(state_.size()/7), sumOp<label>());
+    if (count < globalParticles_)
+    {
+        FatalErrorInFunction
+            << globalParticles_ - count << " of " << globalParticles_ << " particles were lost in the DEM steps to time "
+            << mesh_.time().timeName() << " (DEM step " << host_->step() << "): they left the simulation box, "
+            << "where LIGGGHTS deletes them. The DEM diverged (demTimeStep against the contact time: see the warnings "
+            << "of fix stability/guard in the DEM log) or a wall lets particles through" << exit(FatalError);
+    }
+    globalParticles_ = count;
 }
 
 void CfdDemCoupling::checkParticlesFinite() const

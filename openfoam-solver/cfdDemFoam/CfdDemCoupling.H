@@ -96,6 +96,7 @@ private:
     std::vector<rfb::ExchangeParticle> exchangeParticles() const;
     void locateAndRoute(const volVectorField& U);
     void checkParticlesFinite() const;
+    void checkParticlesKept();  // stops when LIGGGHTS lost particles (deleted outside the box)
 
     const fvMesh& mesh_;
     scalar rho_;

@@ -97,6 +97,9 @@ int main(int argc, char *argv[])
         }
     }
 
+    scalar largestCourant = 0;  // since the last progress line (gasCourantNumber.H)
+    bool warnedCourant = false;
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -119,6 +122,8 @@ int main(int argc, char *argv[])
                 #include "pEqn.H"
             }
         }
+
+        #include "gasCourantNumber.H"
 
         rfb::setFloatingPointContext("the forces on the particles", runTime.value(), runTime.timeIndex());
         particles.applyForces(U, p);
@@ -155,6 +160,8 @@ int main(int argc, char *argv[])
                 << 100*dem/max(wall, SMALL) << " %, CFD " << 100*cfd/max(wall, SMALL) << " %, coupling "
                 << 100*coupling/max(wall, SMALL) << " %; ";
             particles.report(Info, voidage);
+            Info<< ", gas Courant number " << largestCourant;
+            largestCourant = 0;
             if (distributorPatch >= 0)
             {
                 // the gas volume that entered this step against the distributor's u0 A: 1 whatever

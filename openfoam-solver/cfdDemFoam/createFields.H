@@ -88,3 +88,11 @@ const dictionary progressDict(couplingProperties.subOrEmptyDict("progress"));
 const scalar progressInterval = progressDict.lookupOrDefault<scalar>("interval", 0.01);
 const word pressureDropFrom(progressDict.lookupOrDefault<word>("pressureDropFrom", "inlet"));
 const word pressureDropTo(progressDict.lookupOrDefault<word>("pressureDropTo", "outlet"));
+// warn once when the gas Courant number of a CFD step exceeds this (gasCourantNumber.H)
+const scalar maxCourant = progressDict.lookupOrDefault<scalar>("maxCo", 1.0);
+if (!(maxCourant > 0))
+{
+    FatalIOErrorInFunction(progressDict)
+        << "progress/maxCo must be > 0 (the gas Courant number above which the run warns), got "
+        << maxCourant << exit(FatalIOError);
+}

@@ -38,6 +38,9 @@ CASES = {
                     "swirl vessel needs the vessel's rate: give vesselOmega"),
     "slipVesselOmega": ("minVoidage      0;", "minVoidage      0;\ndistributor { patch inlet; superficialVelocity 0.3; axis (0 0 1); swirl slip; }",
                         "swirl slip needs the vessel's rate: give vesselOmega"),
+    "maxCo": ("progress        { interval 0.01; pressureDropFrom inlet; pressureDropTo outlet; }",
+              "progress        { interval 0.01; pressureDropFrom inlet; pressureDropTo outlet; maxCo 0; }",
+              "progress/maxCo must be > 0"),
     # not a dictionary entry: 50 particles in one 5 mm cell (30 fill it) and no voidage bound
     "overfilledCell": ("minVoidage      0;", "minVoidage      0;", "voidage <= 0 in 1 cells"),
     # not a dictionary entry: mpirun -np 2 without -parallel
@@ -51,10 +54,18 @@ CASES = {
     # a start from a written time whose particles were never checkpointed (STARTED_LATE)
     "startWithoutCheckpoint": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
                                "the run starts at the written time 0.05 s", "checkpoints/dem_0.05.restart"),
+    # not a dictionary entry: a particle shot out of the DEM box, which LIGGGHTS deletes silently
+    "lostParticle": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
+                     "1 of 1 particles were lost in the DEM steps to time", "they left the simulation box"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles from", "constant/none.dat"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
-NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile"}  # their error names no couplingProperties line
+# the DEM script's particles (DEM/particles.in of the single-particle case)
+DEM_PARTICLES = {"lostParticle": ["include {common}/paper_dem.in", "include {common}/contact_law.in",
+                                  "create_atoms 1 single 0.005 0.005 0.295 units box",
+                                  "set atom 1 diameter 0.002 density 1373", "velocity all set 0 0 50 units box",
+                                  "fix integr all nve/sphere"]}
+NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile", "lostParticle"}  # their error names no couplingProperties line
 STARTED_LATE = {"startWithoutCheckpoint"}  # 0/ copied to 0.05/, controlDict startTime 0.05
 
 
@@ -91,6 +102,10 @@ def main():
         shutil.copytree(a.case, case)
         with open(os.path.join(case, "constant", "particles.dat"), "w") as f:
             f.write("".join(line + "\n" for line in PARTICLES.get(a.entry, ["0.01 0.01 0.05 0.002"])))
+        if a.entry in DEM_PARTICLES:
+            common = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common")
+            with open(os.path.join(case, "DEM", "particles.in"), "w") as f:
+                f.write("".join(line.format(common=os.path.abspath(common)) + "\n" for line in DEM_PARTICLES[a.entry]))
         props = os.path.join(case, "constant", "couplingProperties")
         text = open(props).read()
         if old not in text:
