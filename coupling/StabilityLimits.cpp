@@ -18,6 +18,8 @@ double verletStableTimeStepRatio(double massFraction)
     return std::sqrt(massFraction) / M_PI;
 }
 
+double chainStableTimeStepRatio() { return verletStableTimeStepRatio(0.25); }
+
 double overlapRatio(double radiusI, double radiusJ, double distance)
 {
     return (radiusI + radiusJ - distance) / (2.0 * std::min(radiusI, radiusJ));

@@ -15,8 +15,14 @@ double timeStepRatio(double timeStep, double mass, double stiffness);
 // The largest dt / T_d (T_d of eq. 17 with the particle's mass m) at which velocity Verlet
 // integrates an undamped linear spring on the effective mass m_eff = massFraction m without
 // growing: omega dt < 2 with omega = sqrt(k / m_eff) gives dt / T_d < sqrt(massFraction) / pi.
-// massFraction 1/2 for two equal particles (0.225), 1 for a particle on a wall (0.318).
+// massFraction 1 for a particle on a wall (0.318), 1/2 for two equal particles (0.225), 1/4 for
+// the fastest mode of a chain of equal particles in contact, omega = 2 sqrt(k / m) (0.159).
 double verletStableTimeStepRatio(double massFraction);
+
+// The chain's limit, 1 / (2 pi): what a packed bed obeys. The stability map measured the coupled
+// bed to finish at dt / T_d = 0.16 and to blow apart at 0.175, for k_n from 500 to 50000 N/m
+// (validation/results/stability_map/); fix stability/guard stops above it.
+double chainStableTimeStepRatio();
 
 // Overlap of two spheres as a fraction of the smaller diameter, (r_i + r_j - distance) / d_min;
 // zero or less when they do not touch.

@@ -28,12 +28,14 @@ namespace {
 const char *usage =
     "fix ID group stability/guard [every N] [kn K] [dtWarn R] [dtStop R] [overlapWarn F] [overlapStop F]";
 
-// Defaults (docs in doc/fix_stability_guard.txt, measured in validation/stability_map.py):
-// warn at the paper's dt < T_d/10; stop where velocity Verlet stops being bounded on a pair of
-// equal particles (dt/T_d = 0.225, coupling/StabilityLimits.h); warn at an overlap of 10 % of
-// the diameter (the accuracy bound, paper eq. 18's regime); stop at 30 %.
+// Defaults (doc/fix_stability_guard.txt; measured by validation/stability_map.py): warn at the
+// paper's dt < T_d/10, where the restitution of single collisions starts to be off by more than
+// 0.05; stop at velocity Verlet's limit for a chain of equal particles, dt/T_d = 1/(2 pi)
+// (coupling/StabilityLimits.h; the coupled bed finished at 0.16 and blew apart at 0.175); warn
+// at an overlap of 10 % of the diameter; stop at 20 % (runs that reached 0.13-0.14 finished,
+// runs at 0.24 and 0.33 then failed with a voidage <= 0).
 constexpr double kDefaultOverlapWarn = 0.1;
-constexpr double kDefaultOverlapStop = 0.3;
+constexpr double kDefaultOverlapStop = 0.2;
 
 std::string number(double value)
 {
@@ -48,7 +50,7 @@ FixStabilityGuard::FixStabilityGuard(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg),
       stiffness_(0.0),
       dtWarn_(rfb::kPaperTimeStepRatio),
-      dtStop_(rfb::verletStableTimeStepRatio(0.5)),
+      dtStop_(rfb::chainStableTimeStepRatio()),
       overlapWarn_(kDefaultOverlapWarn),
       overlapStop_(kDefaultOverlapStop),
       period_(0.0),
@@ -139,7 +141,7 @@ void FixStabilityGuard::checkTimeStep()
                            number(stiffness) + " N/m)";
   if (ratio_ > dtStop_)
     error->all(FLERR, ("Fix stability/guard: " + what + ", above dtStop " + number(dtStop_) +
-                       " (velocity Verlet does not stay bounded on a contact there): lower the timestep "
+                       " (velocity Verlet does not stay bounded on a packed bed there): lower the timestep "
                        "(demTimeStep of cfdDemFoam) below " + number(dtStop_ * period_) + " s")
                           .c_str());
   if (ratio_ > dtWarn_ && !warnedTimeStep_) {

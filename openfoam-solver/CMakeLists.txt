@@ -116,8 +116,16 @@ add_test(NAME cfdDemFoam_divergence_stops_with_a_message
           --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
 set_tests_properties(cfdDemFoam_divergence_stops_with_a_message PROPERTIES LABELS integration TIMEOUT 600)
 
+# A full disk and a read-only folder (a small tmpfs; skipped where it cannot be mounted): a message
+# naming the file, a non-zero exit, whole rows and a consistent checkpoints/latest (tests/tools/full_disk.py).
+add_test(NAME cfdDemFoam_full_disk_and_read_only_folder_stop_with_a_message
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/full_disk.py
+          --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
+set_tests_properties(cfdDemFoam_full_disk_and_read_only_folder_stop_with_a_message PROPERTIES
+  LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
-foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint lostParticle)
+foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint lostParticle demTimeStepTooLong)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}

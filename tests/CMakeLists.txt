@@ -86,6 +86,12 @@ add_test(NAME stability_map_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/stability_map.py --quick)
 set_tests_properties(stability_map_quick PROPERTIES LABELS validation TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The guards' cost per step in instructions (validation/guard_overhead.py, valgrind callgrind):
+# each below 1 % of a CFD step; quick: 4 and 8 CFD steps.
+add_test(NAME guard_overhead_below_one_percent_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/guard_overhead.py --quick)
+set_tests_properties(guard_overhead_below_one_percent_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
+
 # DEM benchmarks (docs/verification-dem.md): the contact-law and frame benchmark gtests rerun with
 # CSV output and plotted; quick mode (coarser incidence sweep) into the build folder.
 if(TARGET rfbLiggghtsTests)

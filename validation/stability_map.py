@@ -3,7 +3,8 @@
 over pairs of knobs, each run classified
 
   stable      finished; largest overlap <= 10 % of d, the restitution of a binary collision at its
-              DEM step and spring within 0.05 of the paper's 0.9, solid volume and exchanged
+              DEM step and spring within 0.05 of the paper's 0.9 (for every phase of the first
+              contact within a step: PHASES of them, their mean reported too), solid volume and exchanged
               momentum balanced (<= 1e-9), no particle lost or outside the mesh;
   inaccurate  finished, but one of these is off (the table says which);
   failed      stopped: the reason and the check that caught it (non-finite particle or force,
@@ -12,13 +13,15 @@ over pairs of knobs, each run classified
 The runs use fix stability/guard in warn mode (--guards warn), so that the map shows what
 happens past the guard's limits; the column `guard` says what the default guard (stop mode)
 would have done. The boundaries are compared with the textbook limits: dt < T_d/10 (the paper),
-velocity Verlet's dt/T_d < 0.225 (coupling/StabilityLimits.h), the gas Courant number 1, and
+velocity Verlet's dt/T_d < 0.225 for a pair and 0.159 for a chain of particles
+(coupling/StabilityLimits.h), the gas Courant number 1, and
 the particle response time against the coupling interval.
 
 Maps (--maps, comma-separated; default all):
   dt-kn          DEM step / T_d (eq. 17) 0.05-0.4 x spring k_n 500, 5000, 50000 N/m (same e);
                  the CFD step held near the paper's 1.5e-4 s (DEM steps per CFD step adjusted)
-  G-u0           G 1-100 x u0 / u_mf 0.5-5 (u_mf: the packed-annulus estimate at that G)
+  G-u0           G 1.5-100 x u0 / u_mf 0.5-5 (u_mf: the packed-annulus estimate at that G; not
+                 1 G, which rfb-umf takes for the conventional bed)
   cells-voidage  radial cell size / d 1-5 (uniform radial cells) x voidage method centre, divided
   steps-u0       DEM steps per CFD step 1-200 x u0 / u_mf 1.8, 3
 
@@ -56,7 +59,8 @@ PAPER = params.read()
 CFD_STEP = 10 * PAPER["dt"]  # s, the paper's coupling interval (10 DEM steps of 1.5e-5 s)
 VERLET_PAIR = 1.0 / (math.pi * math.sqrt(2.0))  # dt/T_d, coupling/StabilityLimits.h (0.225)
 OVERLAP_LIMIT, RESTITUTION_LIMIT, BALANCE_LIMIT = 0.1, 0.05, 1e-9
-GUARD_STOP_DT, GUARD_STOP_OVERLAP = VERLET_PAIR, 0.3  # fix stability/guard's defaults
+CHAIN = 1.0 / (2 * math.pi)  # dt/T_d, velocity Verlet on a chain of equal particles (0.159)
+GUARD_STOP_DT, GUARD_STOP_OVERLAP = CHAIN, 0.2  # fix stability/guard's defaults
 
 
 def vibration_period(kn):
@@ -76,16 +80,16 @@ def runs_of(name, quick):
     if quick:
         return [(f"dt{r:.4g}-kn5000{'-stop' if stop else ''}", r, 5000.0,
                  ["--dem-dt", repr(dem_point(r, 5000.0)[0]), "--steps", str(dem_point(r, 5000.0)[1])]
-                 + ([] if stop else ["--guards", "warn"]))
+                 + (["--guards", "stop"] if stop else []))
                 for r, stop in ((paper_ratio, False), (0.4, False), (0.4, True))]
     out = []
     if name == "dt-kn":
         for kn in (500.0, 5000.0, 50000.0):
-            for r in (0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4):
+            for r in (0.05, PAPER["dt"] / vibration_period(PAPER["kn"]), 0.1, 0.125, 0.15, 0.16, 0.175, 0.2, 0.25, 0.3, 0.4):
                 dt, steps = dem_point(r, kn)
-                out.append((f"dt{r:g}-kn{kn:g}", r, kn, ["--dem-dt", repr(dt), "--steps", str(steps), "--kn", repr(kn)]))
+                out.append((f"dt{r:.4g}-kn{kn:g}", r, kn, ["--dem-dt", repr(dt), "--steps", str(steps), "--kn", repr(kn)]))
     elif name == "G-u0":
-        for G in (1, 3, 10, 30, 100):
+        for G in (1.5, 3, 10, 30, 100):  # not 1: rfb-umf reads --G 1 as the conventional bed
             for m in (0.5, 1.0, 1.8, 3.0, 5.0):
                 out.append((f"G{G:g}-u{m:g}", G, m, ["--G", str(G), "--umf-multiple", str(m)]))
     elif name == "cells-voidage":
@@ -103,9 +107,22 @@ def runs_of(name, quick):
     return out
 
 
+PHASES = 5  # first-contact phases (within one step) the restitution is averaged over
+
+
 def restitution(dt, kn, work):
-    """Restitution of a head-on collision of two of the paper's particles at 1 m/s with the cases'
-    contact law (cases/common/contact_law.in) at DEM step dt and spring kn (same e by eq. 12)."""
+    """(mean, farthest from e) restitution of a head-on collision of two of the paper's particles at 1 m/s with the cases'
+    contact law (cases/common/contact_law.in) at DEM step dt and spring kn (same e by eq. 12),
+    averaged over PHASES starting gaps spread over one step of approach: with a contact resolved by
+    a few steps, where in a step it begins changes e by up to 0.1 (0.88-1.0 at dt = T_d/10)."""
+    values = [collision(dt, kn, work, (k + 0.5) / PHASES * dt * 1.0) for k in range(PHASES)]
+    if not all(math.isfinite(v) for v in values):
+        return float("nan"), float("nan")
+    return sum(values) / len(values), max(values, key=lambda v: abs(v - PAPER["e"]))
+
+
+def collision(dt, kn, work, gap):
+    """One head-on collision from a gap (m) between the surfaces; the restitution."""
     common = os.path.join(ROOT, "cases", "common")
     script = os.path.join(work, "in.collision")
     steps = int(math.ceil(3 * vibration_period(kn) / dt)) + 10
@@ -122,8 +139,8 @@ variable knOverride index {kn!r}
 include {common}/paper_dem.in
 include {common}/contact_law.in
 timestep {dt!r}
-create_atoms 1 single -0.001001 0 0 units box
-create_atoms 1 single 0.001001 0 0 units box
+create_atoms 1 single {-0.001 - 0.5 * gap!r} 0 0 units box
+create_atoms 1 single {0.001 + 0.5 * gap!r} 0 0 units box
 set atom * diameter 0.002 density 1373
 set atom 1 vx 0.5
 set atom 2 vx -0.5
@@ -173,7 +190,7 @@ def classify(folder, status, timed_out, dt, kn):
         overlap = max(overlap, float(warned.group(1))) if math.isfinite(overlap) else float(warned.group(1))
     atoms = [int(r[2]) for r in thermo if len(r) == 10]
     lost = (atoms[0] - min(atoms)) if atoms else 0
-    e = restitution(dt, kn, folder)
+    e, e_worst = restitution(dt, kn, folder)
     reason = ""
     if timed_out:
         verdict, reason = "failed", "time-out"
@@ -199,8 +216,8 @@ def classify(folder, status, timed_out, dt, kn):
         problems = []
         if not (overlap <= OVERLAP_LIMIT):
             problems.append(f"overlap {overlap:.3g}")
-        if not (abs(e - PAPER["e"]) <= RESTITUTION_LIMIT):
-            problems.append(f"restitution {e:.3f}")
+        if not (abs(e_worst - PAPER["e"]) <= RESTITUTION_LIMIT):
+            problems.append(f"restitution {e_worst:.3f} (mean {e:.3f})")
         if not (volume <= BALANCE_LIMIT):
             problems.append(f"volume balance {volume:.2g}")
         if not (imbalance <= BALANCE_LIMIT):
@@ -209,14 +226,17 @@ def classify(folder, status, timed_out, dt, kn):
             problems.append(f"{lost} lost, {outside:g} outside the mesh")
         verdict = "inaccurate" if problems else "stable"
         reason = "; ".join(problems)
-    ratio = dt / vibration_period(kn)
-    guard = ("stop: time step" if ratio > GUARD_STOP_DT else
-             "stop: overlap" if overlap > GUARD_STOP_OVERLAP else
-             "warn: time step" if ratio > 0.1 else "warn: overlap" if overlap > OVERLAP_LIMIT else "-")
-    return {"verdict": verdict, "reason": reason, "dt_over_Td": ratio, "dt": dt, "kn": kn,
-            "largest_overlap": overlap, "restitution": e, "courant_max": courant, "volume_error_max": volume,
-            "imbalance_max": imbalance, "lost": lost, "outside_mesh": outside, "guard_default": guard,
-            "cfd_step": None}
+    return {"verdict": verdict, "reason": reason, "dt_over_Td": dt / vibration_period(kn), "dt": dt, "kn": kn,
+            "largest_overlap": overlap, "restitution": e, "restitution_worst": e_worst, "courant_max": courant, "volume_error_max": volume,
+            "imbalance_max": imbalance, "lost": lost, "outside_mesh": outside, "cfd_step": None}
+
+
+def default_guard(v):
+    """What fix stability/guard with its defaults (stop mode) does with this run's numbers."""
+    ratio, overlap = v["dt_over_Td"], v["largest_overlap"]
+    return ("stop: time step" if ratio > GUARD_STOP_DT else
+            "stop: overlap" if overlap > GUARD_STOP_OVERLAP else
+            "warn: time step" if ratio > 0.1 else "warn: overlap" if overlap > OVERLAP_LIMIT else "-")
 
 
 def run_one(spec, base, end, quick):
@@ -224,10 +244,11 @@ def run_one(spec, base, end, quick):
     folder = os.path.join(base, name)
     done = os.path.join(folder, "verdict.json")
     command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end),
-               "--restart", BED] + options
+               "--restart", BED] + ([] if "--guards" in options else ["--guards", "warn"]) + options
     if os.path.exists(done):
         v = json.load(open(done))
         if v.get("command") == command[1:]:
+            v["guard_default"] = default_guard(v)
             return name, x, y, v
     os.makedirs(folder, exist_ok=True)
     dt = float(options[options.index("--dem-dt") + 1]) if "--dem-dt" in options else PAPER["dt"]
@@ -245,11 +266,12 @@ def run_one(spec, base, end, quick):
             status, timed_out = p.wait(), True
     v = classify(folder, status, timed_out, dt, kn)
     v.update(cfd_step=dt * steps, steps=steps, status=status, command=command[1:])
+    v["guard_default"] = default_guard(v)
     with open(done + ".tmp", "w") as f:
         json.dump(v, f, indent=1)
     os.replace(done + ".tmp", done)
     print(f"stability_map: {name}: {v['verdict']}{' (' + v['reason'] + ')' if v['reason'] else ''}; dt/T_d {v['dt_over_Td']:.3g}, "
-          f"overlap {v['largest_overlap']:.3g}, e {v['restitution']:.3f}, Co {v['courant_max']:.3g}", flush=True)
+          f"overlap {v['largest_overlap']:.3g}, e {v['restitution']:.3f} (worst {v['restitution_worst']:.3f}), Co {v['courant_max']:.3g}", flush=True)
     return name, x, y, v
 
 
@@ -273,7 +295,7 @@ AXES = {"dt-kn": ("DEM step / T_d (eq. 17)", "k_n (N/m)"), "G-u0": ("G", "u0 / u
 
 
 def plot(name, rows, out):
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = plt.subplots(figsize=(7.6, 4.2))
     ys = sorted({r[2] for r in rows}, key=lambda v: (isinstance(v, str), v))
     for _, x, y, v in rows:
         yi = ys.index(y)
@@ -282,20 +304,28 @@ def plot(name, rows, out):
         if v["guard_default"].startswith("stop"):
             label += "*"
         ax.annotate(label, (x, yi), ha="center", va="center", fontsize=8, zorder=4)
+        # what the knob moves: the worst restitution (dt-kn), the gas Courant number (the others)
+        note = (f"e {v['restitution_worst']:.2f}" if name == "dt-kn" else f"Co {v['courant_max']:.2g}")
+        if math.isfinite(v["restitution_worst"] if name == "dt-kn" else v["courant_max"]) and v["verdict"] != "failed":
+            below = sorted({r[1] for r in rows}).index(x) % 2 == 0  # alternate: neighbours do not overlap
+            ax.annotate(note, (x, yi - 0.25 if below else yi + 0.25), ha="center", va="top" if below else "bottom",
+                        fontsize=6, zorder=4)
     ax.set_yticks(range(len(ys)))
     ax.set_yticklabels([f"{y:g}" if not isinstance(y, str) else y for y in ys])
     if name in ("G-u0", "steps-u0", "dt-kn"):
         ax.set_xscale("log" if name != "dt-kn" else "linear")
     if name == "dt-kn":
         ax.axvline(0.1, color="0.4", ls="--", lw=1)
+        ax.axvline(CHAIN, color="tab:red", ls="-.", lw=1)
         ax.axvline(VERLET_PAIR, color="0.4", ls=":", lw=1)
-        ax.text(0.1, len(ys) - 0.5, " T_d/10 (paper)", fontsize=7, va="top")
-        ax.text(VERLET_PAIR, len(ys) - 0.7, " Verlet limit, pair", fontsize=7, va="top")
+        ax.text(0.1, len(ys) - 0.5, " T_d/10\n (paper)", fontsize=7, va="top", ha="right")
+        ax.text(CHAIN, len(ys) - 0.5, " Verlet,\n chain\n (guard stop)", fontsize=7, va="top")
+        ax.text(VERLET_PAIR, len(ys) - 0.5, " Verlet,\n pair", fontsize=7, va="top")
     ax.set_ylim(-0.6, len(ys) - 0.4)
     ax.set_xlabel(AXES[name][0])
     ax.set_ylabel(AXES[name][1])
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, markeredgecolor="k", label=k) for k, c in COLOURS.items()]
-    ax.legend(handles=handles, fontsize=7, loc="lower left", title="* default guard stops", title_fontsize=7)
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="* default guard\n  stops it", title_fontsize=7)
     ax.set_title(f"stability map {name}: reduced RFB, 10 G bed, short coupled runs", fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -352,7 +382,7 @@ def main():
     out = os.path.join(ROOT, "validation", "results", "stability_map")
     os.makedirs(out, exist_ok=True)
     header = ["map", "run", "x", "y", "verdict", "reason", "guard_default", "dt_over_Td", "dt", "kn", "steps", "cfd_step",
-              "largest_overlap", "restitution", "courant_max", "volume_error_max", "imbalance_max", "lost", "outside_mesh"]
+              "largest_overlap", "restitution", "restitution_worst", "courant_max", "volume_error_max", "imbalance_max", "lost", "outside_mesh"]
     with open(os.path.join(out, "stability_map.csv.tmp"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(header)
@@ -364,7 +394,8 @@ def main():
         plot(m, results[m], out)
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
                "commit": commit(), "date": datetime.date.today().isoformat(), "end_s": end,
-               "textbook": {"paper_dt_over_Td": 0.1, "verlet_pair_dt_over_Td": VERLET_PAIR, "courant": 1.0,
+               "textbook": {"paper_dt_over_Td": 0.1, "verlet_pair_dt_over_Td": VERLET_PAIR,
+                            "verlet_chain_dt_over_Td": CHAIN, "courant": 1.0,
                             "response_time_packed_s": {f"{m:g} u_mf (10 G)": response_time(m * 2.25977) for m in (1.0, 1.8, 3.0)},
                             "coupling_interval_s": {str(s): s * PAPER["dt"] for s in (1, 10, 200)}},
                "counts": {m: {k: sum(1 for r in results[m] if r[3]["verdict"] == k) for k in COLOURS} for m in maps}}
@@ -373,8 +404,16 @@ def main():
         for kn in sorted({r[2] for r in results["dt-kn"]}):
             row = sorted((r for r in results["dt-kn"] if r[2] == kn), key=lambda r: r[1])
             boundary[f"{kn:g}"] = {"largest stable dt/T_d": max((r[1] for r in row if r[3]["verdict"] == "stable"), default=None),
+                                   "largest finished dt/T_d": max((r[1] for r in row if r[3]["verdict"] != "failed"), default=None),
                                    "smallest failed dt/T_d": min((r[1] for r in row if r[3]["verdict"] == "failed"), default=None)}
         summary["dt_boundary"] = boundary
+    # the gas Courant number where the DEM step is the paper's (the other maps): what finished, what failed
+    paper_step = [r[3] for m in maps if m != "dt-kn" for r in results[m] if abs(r[3]["dt_over_Td"] - 0.0704) < 1e-3]
+    finite = lambda v: v["courant_max"] if math.isfinite(v["courant_max"]) else float("inf")
+    summary["courant_boundary"] = {
+        "largest Co of a stable run": max((finite(v) for v in paper_step if v["verdict"] == "stable"), default=None),
+        "smallest Co of a failed run": min((finite(v) for v in paper_step if v["verdict"] == "failed"), default=None),
+        "failed runs (Co, reason)": sorted((finite(v), v["reason"]) for v in paper_step if v["verdict"] == "failed")}
     with open(os.path.join(out, "stability_map.json.tmp"), "w") as f:
         json.dump(summary, f, indent=1)
     os.replace(os.path.join(out, "stability_map.json.tmp"), os.path.join(out, "stability_map.json"))

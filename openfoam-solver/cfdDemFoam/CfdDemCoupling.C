@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -71,6 +72,7 @@ CfdDemCoupling::CfdDemCoupling
     outsideParticles_(0),
     boundedCells_(0),
     lastImbalance_(0),
+    largestCourant_(0),
     particleVolume_(0),
     outsideVolume_(0),
     volumeError_(0),
@@ -210,18 +212,27 @@ CfdDemCoupling::CfdDemCoupling
         {
             FatalIOErrorInFunction(coeffs) << "DEM script " << script << " not found" << exit(FatalIOError);
         }
+        const fileName logFile(coeffs.lookupOrDefault<fileName>("log", "log.liggghts").expand());
+        const fileName screenFile(coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts").expand());
+        // LIGGGHTS aborts the whole MPI job when it cannot open these, and its message goes to
+        // the screen file it could not open: say which file it is here instead
+        for (const auto& entry : {std::make_pair("log", logFile), std::make_pair("screen", screenFile)})
+        {
+            label bad = 0;
+            if (Pstream::master())
+            {
+                std::FILE* f = std::fopen(entry.second.c_str(), "a");
+                if (f) std::fclose(f); else bad = 1;
+            }
+            if (returnReduce(bad, sumOp<label>()))
+            {
+                FatalIOErrorInFunction(coeffs)
+                    << "liggghtsCoeffs/" << entry.first << ": cannot write " << entry.second
+                    << " (disk full or folder not writable?)" << exit(FatalIOError);
+            }
+        }
         const auto start = std::chrono::steady_clock::now();
-        host_.reset
-        (
-            new rfb::LiggghtsHost
-            (
-                MPI_COMM_WORLD,
-                script,
-                variables,
-                coeffs.lookupOrDefault<fileName>("log", "log.liggghts").expand(),
-                coeffs.lookupOrDefault<fileName>("screen", "screen.liggghts").expand()
-            )
-        );
+        host_.reset(new rfb::LiggghtsHost(MPI_COMM_WORLD, script, variables, logFile, screenFile));
         Info<< "cfdDemFoam: LIGGGHTS set-up took " << secondsSince(start) << " s" << endl;
         if (!host_->hasForceFix())
         {
@@ -595,7 +606,8 @@ void CfdDemCoupling::evolve
             << "voidage <= 0 in " << returnReduce(empty, sumOp<label>()) << " cells (lowest " << gMin(eps)
             << ") at time " << mesh_.time().timeName() << ": the particle volume assigned to them (voidageMethod "
             << voidageMethod_ << ") exceeds their volume. The cells are too small for the particles; use larger "
-            << "cells, voidageMethod divided, or a bound minVoidage in couplingProperties" << exit(FatalError);
+            << "cells, voidageMethod divided, or a bound minVoidage in couplingProperties" << courantNote().c_str()
+            << exit(FatalError);
     }
     voidage.correctBoundaryConditions();
     // sum over cells of (1 - eps) dV + volume outside the mesh = sum of particle volumes
@@ -624,6 +636,17 @@ void CfdDemCoupling::evolve
     couplingSeconds_ += secondsSince(start);
 }
 
+std::string CfdDemCoupling::courantNote() const
+{
+    // the stability map (docs/stability.md): coupled runs blew apart from a gas Courant number of
+    // about 4 on when only the CFD step grew
+    if (largestCourant_ <= 1) return std::string();
+    std::ostringstream note;
+    note << ". The gas Courant number reached " << largestCourant_ << " (above 1): the CFD step "
+         << "(demTimeStep x demStepsPerCfdStep) may be too long for the gas; fewer demStepsPerCfdStep shorten it";
+    return note.str();
+}
+
 void CfdDemCoupling::checkParticlesKept()
 {
     // LIGGGHTS deletes a particle that leaves a non-periodic box without a word (its lost-atom
@@ -637,7 +660,8 @@ void CfdDemCoupling::checkParticlesKept()
             << globalParticles_ - count << " of " << globalParticles_ << " particles were lost in the DEM steps to time "
             << mesh_.time().timeName() << " (DEM step " << host_->step() << "): they left the simulation box, "
             << "where LIGGGHTS deletes them. The DEM diverged (demTimeStep against the contact time: see the warnings "
-            << "of fix stability/guard in the DEM log) or a wall lets particles through" << exit(FatalError);
+            << "of fix stability/guard in the DEM log) or a wall lets particles through" << courantNote().c_str()
+            << exit(FatalError);
     }
     globalParticles_ = count;
 }
@@ -664,7 +688,7 @@ void CfdDemCoupling::checkParticlesFinite() const
         << "a particle's position, velocity or diameter is not finite after the DEM steps to time "
         << mesh_.time().timeName() << (host_ ? " (DEM step " + std::to_string(host_->step()) + ")" : std::string())
         << ", particle named above: the DEM diverged. Check demTimeStep against the contact time "
-        << "(paper: dt < T_d / 10) and the largest overlap" << exit(FatalError);
+        << "(paper: dt < T_d / 10) and the largest overlap" << courantNote().c_str() << exit(FatalError);
 }
 
 void CfdDemCoupling::applyForces(const volVectorField& U, const volScalarField& p)

@@ -84,6 +84,10 @@ public:
     //- One line: voidage range, outside particles, bounded cells, balance
     void report(Ostream& os, const volScalarField& voidage) const;
 
+    //- The gas Courant number of the last CFD step (gasCourantNumber.H): the messages of the
+    //  checks name the largest so far, since a gas step too long blows the bed apart too
+    void recordGasCourant(scalar Co) { largestCourant_ = max(largestCourant_, Co); }
+
     scalar demSeconds() const { return demSeconds_; }
     scalar couplingSeconds() const { return couplingSeconds_; }
     label particleCount() const { return globalParticles_; }
@@ -132,6 +136,8 @@ private:
     label outsideParticles_;
     label boundedCells_;
     scalar lastImbalance_;
+    scalar largestCourant_;  // the gas Courant number, largest so far
+    std::string courantNote() const;  // for the checks' messages
     scalar particleVolume_, outsideVolume_, volumeError_;
     scalar demSeconds_, couplingSeconds_;
 };

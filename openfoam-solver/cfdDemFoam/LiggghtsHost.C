@@ -1,6 +1,9 @@
 #include "LiggghtsHost.H"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,6 +15,36 @@
 #include "modify.h"
 #include "style_registry.h"
 #include "update.h"
+
+namespace
+{
+// LIGGGHTS 3.8 stops on an error in the script or in a run by writing "ERROR: ..." to its log and
+// screen files and calling exit(1): the solver's output would end without a word. While LIGGGHTS
+// executes, this names its log; a process that exits from inside LIGGGHTS prints the log's ERROR
+// line on stderr (rank 0, which writes the log). An error on one rank only (MPI_Abort) bypasses it.
+std::string activeLog;
+bool reportingRank = false;
+
+void reportLiggghtsError()
+{
+    if (activeLog.empty() || !reportingRank) return;
+    std::ifstream in(activeLog);
+    std::string line, error;
+    while (std::getline(in, line))
+    {
+        if (line.compare(0, 5, "ERROR") == 0) error = line;
+    }
+    std::fprintf(stderr, "\ncfdDemFoam: LIGGGHTS stopped the run: %s\ncfdDemFoam: (from %s)\n",
+                 error.empty() ? "no ERROR line in its log" : error.c_str(), activeLog.c_str());
+}
+
+// Marks the calls into LIGGGHTS.
+struct InsideLiggghts
+{
+    explicit InsideLiggghts(const std::string& log) { activeLog = log; }
+    ~InsideLiggghts() { activeLog.clear(); }
+};
+} // namespace
 
 namespace rfb
 {
@@ -26,8 +59,15 @@ LiggghtsHost::LiggghtsHost
 )
 :
     lmp_(nullptr),
+    logFile_(logFile),
     firstRun_(true)
 {
+    static const bool installed = (std::atexit(reportLiggghtsError) == 0);
+    (void)installed;
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    reportingRank = rank == 0;
+    InsideLiggghts inside(logFile_);
     std::vector<std::string> words = {"liggghts", "-log", logFile, "-screen", screenFile};
     for (const auto& v : variables)
     {
@@ -52,12 +92,14 @@ void LiggghtsHost::run(long steps)
 {
     std::ostringstream command;
     command << "run " << steps << (firstRun_ ? "" : " pre no post no");
+    InsideLiggghts inside(logFile_);
     lmp_->input->one(command.str().c_str());
     firstRun_ = false;
 }
 
 void LiggghtsHost::command(const std::string& line)
 {
+    InsideLiggghts inside(logFile_);
     lmp_->input->one(line.c_str());
 }
 

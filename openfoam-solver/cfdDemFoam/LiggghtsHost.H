@@ -56,6 +56,7 @@ public:
 
 private:
     LAMMPS_NS::LAMMPS* lmp_;
+    std::string logFile_;  // named on stderr when LIGGGHTS stops the process (LiggghtsHost.C)
     bool firstRun_;
 };
 

@@ -23,6 +23,7 @@ Description
 #include "CfdDemCoupling.H"
 #include "SeriesFile.h"
 #include "FloatingPointReport.H"
+#include "GasCourantNumber.H"
 
 int main(int argc, char *argv[])
 {

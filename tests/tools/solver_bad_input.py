@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""cfdDemFoam must stop with a non-zero exit (not a crash) and a FOAM FATAL error whose text names
+"""cfdDemFoam must stop with a non-zero exit (not a crash) and a FOAM FATAL error (or, for what
+LIGGGHTS stops, its ERROR line repeated on the solver's stderr: LIGGGHTS_STOPS) whose text names
 the offending entry and value, for each bad couplingProperties value (on the packed-bed case);
 for a dictionary entry the error must also name the file (couplingProperties, with its line).
 The LIGGGHTS entries (reserved variable names, checkpointsKept, a start from a written time
@@ -57,6 +58,11 @@ CASES = {
     # not a dictionary entry: a particle shot out of the DEM box, which LIGGGHTS deletes silently
     "lostParticle": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
                      "1 of 1 particles were lost in the DEM steps to time", "they left the simulation box"),
+    # a DEM time step too long for the springs: fix stability/guard stops LIGGGHTS, whose message
+    # the solver repeats (LiggghtsHost.C) instead of ending without a word
+    "demTimeStepTooLong": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
+                           "cfdDemFoam: LIGGGHTS stopped the run: ERROR: Fix stability/guard: the DEM time step 0.0001 s",
+                           "log.liggghts"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles from", "constant/none.dat"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
@@ -64,8 +70,14 @@ PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
 DEM_PARTICLES = {"lostParticle": ["include {common}/paper_dem.in", "include {common}/contact_law.in",
                                   "create_atoms 1 single 0.005 0.005 0.295 units box",
                                   "set atom 1 diameter 0.002 density 1373", "velocity all set 0 0 50 units box",
-                                  "fix integr all nve/sphere"]}
-NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile", "lostParticle"}  # their error names no couplingProperties line
+                                  "fix integr all nve/sphere"],
+                 "demTimeStepTooLong": ["include {common}/paper_dem.in", "include {common}/contact_law.in",
+                                        "create_atoms 1 single 0.005 0.005 0.05 units box",
+                                        "set atom 1 diameter 0.002 density 1373", "fix integr all nve/sphere",
+                                        "fix guard all stability/guard"]}
+# stopped by LIGGGHTS (exit 1 from inside it), not by a FOAM FATAL error: the solver's stderr line
+LIGGGHTS_STOPS = {"demTimeStepTooLong"}
+NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile", "lostParticle", "demTimeStepTooLong"}  # their error names no couplingProperties line
 STARTED_LATE = {"startWithoutCheckpoint"}  # 0/ copied to 0.05/, controlDict startTime 0.05
 
 
@@ -130,6 +142,12 @@ def main():
         sys.exit(f"bad {a.entry} accepted")
     if r.returncode < 0 or r.returncode >= 128:  # killed by a signal, directly or through a shell/MPI
         sys.exit(f"crashed (status {r.returncode}) instead of a clean error")
+    if a.entry in LIGGGHTS_STOPS:
+        line = next((l for l in out.splitlines() if l.startswith("cfdDemFoam: LIGGGHTS stopped the run")), "")
+        if not all(e in out for e in expected):
+            sys.exit(f"the output does not say {' ... '.join(map(repr, expected))}; it ended:\n{out[-1500:]}")
+        print(f"ok: exit {r.returncode}: {line[:200]}")
+        return
     errors = fatal_errors(out)
     if not errors:
         sys.exit(f"exit {r.returncode} without a FOAM FATAL error:\n{out[-1500:]}")

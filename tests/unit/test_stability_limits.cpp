@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ContactParameters.h"
 #include "StabilityLimits.h"
@@ -20,6 +21,7 @@ TEST(StabilityLimits, verlet_limit_is_where_an_undamped_spring_stops_oscillating
 {
     EXPECT_NEAR(rfb::verletStableTimeStepRatio(0.5), 0.2250791, 1e-7);
     EXPECT_NEAR(rfb::verletStableTimeStepRatio(1.0), 1.0 / M_PI, 1e-12);
+    EXPECT_NEAR(rfb::chainStableTimeStepRatio(), 1.0 / (2.0 * M_PI), 1e-12);
     // the limit itself: velocity Verlet on x'' = -omega^2 x, amplification matrix trace 2 - (omega dt)^2;
     // bounded for |trace| <= 2, i.e. omega dt <= 2. Integrate just below and just above it.
     const double mass = 1.0, stiffness = 1.0, period = rfb::vibrationPeriod(mass, stiffness);
@@ -37,6 +39,34 @@ TEST(StabilityLimits, verlet_limit_is_where_an_undamped_spring_stops_oscillating
             EXPECT_LT(largest, 10.0) << "bounded below the limit";
         else
             EXPECT_GT(largest, 1e3) << "growing above the limit";
+    }
+}
+
+TEST(StabilityLimits, chain_limit_is_where_a_chain_of_equal_particles_starts_to_grow)
+{
+    // N equal masses on a ring of springs: the fastest mode (neighbours in antiphase) has
+    // omega = 2 sqrt(k/m); velocity Verlet keeps the chain bounded below chainStableTimeStepRatio.
+    const int n = 16;
+    const double mass = 1.0, stiffness = 1.0, period = rfb::vibrationPeriod(mass, stiffness);
+    for (double factor : {0.99, 1.01}) {
+        const double dt = factor * rfb::chainStableTimeStepRatio() * period;
+        std::vector<double> x(n), v(n, 0.0), a(n);
+        for (int i = 0; i < n; ++i) x[i] = (i % 2 ? 1e-3 : -1e-3) * (1.0 + 0.01 * i);  // mostly the fastest mode
+        auto forces = [&]() {
+            for (int i = 0; i < n; ++i)
+                a[i] = stiffness * (x[(i + 1) % n] - 2 * x[i] + x[(i + n - 1) % n]) / mass;
+        };
+        forces();
+        double largest = 0.0;
+        for (int step = 0; step < 20000; ++step) {
+            for (int i = 0; i < n; ++i) { v[i] += 0.5 * dt * a[i]; x[i] += dt * v[i]; }
+            forces();
+            for (int i = 0; i < n; ++i) { v[i] += 0.5 * dt * a[i]; largest = std::max(largest, std::fabs(x[i])); }
+        }
+        if (factor < 1.0)
+            EXPECT_LT(largest, 1e-2) << "bounded below the chain limit";
+        else
+            EXPECT_GT(largest, 1.0) << "growing above the chain limit";
     }
 }
 
