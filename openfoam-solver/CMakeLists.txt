@@ -116,6 +116,13 @@ add_test(NAME cfdDemFoam_divergence_stops_with_a_message
           --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
 set_tests_properties(cfdDemFoam_divergence_stops_with_a_message PROPERTIES LABELS integration TIMEOUT 600)
 
+# A short coupled run (reduced RFB, 5 CFD steps) clean under valgrind memcheck in our code; what it
+# reports inside Debian's libraries is listed (tests/tools/memcheck_coupled.py, docs/sanitizers.md).
+add_test(NAME cfdDemFoam_reduced_rfb_clean_under_memcheck
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/memcheck_coupled.py)
+set_tests_properties(cfdDemFoam_reduced_rfb_clean_under_memcheck PROPERTIES LABELS integration TIMEOUT 900
+  SKIP_RETURN_CODE 77)
+
 # A full disk and a read-only folder (a small tmpfs; skipped where it cannot be mounted): a message
 # naming the file, a non-zero exit, whole rows and a consistent checkpoints/latest (tests/tools/full_disk.py).
 add_test(NAME cfdDemFoam_full_disk_and_read_only_folder_stop_with_a_message

@@ -33,6 +33,7 @@ Usage: Allrun [options]
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
   --voidage centre|divided   (default centre, the paper's)
+  --drag ErgunWenYu|DiFelice|Beetstra  drag law (default ErgunWenYu, the paper's eqs. 5, 6, 13, 14)
   --voidage-smoothing L  spread the particles' solid volume by diffusion over L m (default 0: none;
                      coupling/VoidageSmoother.h)
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's;
@@ -65,7 +66,7 @@ $(dem_numerics_usage)
 USAGE
 }
 
-radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -84,6 +85,7 @@ while [[ $# -gt 0 ]]; do
         --model) need "$@"; model="$2"; shift 2 ;;
         --inviscid) viscous=false; shift ;;
         --voidage) need "$@"; voidage="$2"; shift 2 ;;
+        --drag) need "$@"; drag="$2"; shift 2 ;;
         --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
@@ -119,6 +121,8 @@ positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90
 filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
+[[ "$drag" == ErgunWenYu || "$drag" == DiFelice || "$drag" == Beetstra ]] || die "--drag must be ErgunWenYu, DiFelice or Beetstra, got '$drag'"
+[[ "$drag" != ErgunWenYu && "$umf" == ramp ]] && die "--drag $drag needs --umf annulus or wenyu (the measured u_mf of --umf ramp is the paper's drag law's)"
 [[ "$fluidVelocity" == cell || "$fluidVelocity" == interpolated ]] || die "--fluid-velocity must be cell or interpolated, got '$fluidVelocity'"
 [[ -z "$end" ]] && { [[ "$variant" == reduced ]] && end=1.0 || end=0.5; }
 positive --end "$end"
@@ -205,7 +209,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
+        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"

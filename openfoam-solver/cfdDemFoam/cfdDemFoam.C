@@ -179,6 +179,10 @@ int main(int argc, char *argv[])
     particles.finish();
     particles.close();  // LIGGGHTS goes before MPI_Finalize below
 
+    // OpenFOAM's usual closing figures: this process's CPU time (the master's on several ranks)
+    // and the wall time; validation/work_precision.py takes the run's cost from them
+    Info<< "ExecutionTime = " << runTime.elapsedCpuTime() << " s  ClockTime = " << runTime.elapsedClockTime()
+        << " s\n" << endl;
     Info<< "End\n" << endl;
 
     if (ownMpi) MPI_Finalize();

@@ -27,6 +27,8 @@ CASES = [
     (RFB, ["--voidage-smoothing", "-1"], "--voidage-smoothing expects a non-negative number, got '-1'"),
     (RFB, ["--dem-dt", "0"], "--dem-dt must be > 0, got '0'"),
     (RFB, ["--kn", "stiff"], "--kn expects a non-negative number, got 'stiff'"),
+    (RFB, ["--drag", "Stokes"], "--drag must be ErgunWenYu, DiFelice or Beetstra, got 'Stokes'"),
+    (RFB, ["--drag", "DiFelice"], "--drag DiFelice needs --umf annulus or wenyu"),
     (RFB, ["--guards", "off"], "--guards must be stop or warn, got 'off'"),
     (RFB, ["--radial-cells", "0"], "--radial-cells expects a positive integer, got '0'"),
     (RFB, ["--tangential-cells", "1.5"], "--tangential-cells expects a positive integer, got '1.5'"),

@@ -1,0 +1,304 @@
+#!/usr/bin/python3
+"""Run time against error: the reduced coupled RFB (cases/rfb-reduced, 10 G, u0 = 1.8 u_mf of the
+packed-annulus estimate, so that every setting runs the same experiment) at one knob away from the
+paper's settings at a time, each run's quantities of interest against a reference.
+
+Reference: the most accurate settings affordable here (DEM step 7.5e-6 s = T_d/28, CFD step 3.75e-5 s,
+24 radial cells, divided voidage smoothed over 2 mm), run from three spun-up beds that differ by
+the seed of their initial velocities. The noise floor of each quantity is the sample standard
+deviation over those three: what two runs of the same settings differ by. An error below it is
+reported as such ("< floor"), not as zero.
+
+Quantities (coating from 0.3 s, the run to --end, default 1.8 s):
+  cv            Cv(t) of C_m (paper eq. 19): RMS over coating times >= 0.1 s of its relative
+                difference from the reference mean
+  circ_paper    mean circulation time by the paper's estimator (100 tracked particles): relative
+  circ_exact    mean circulation time of every particle at every step: relative
+  drop          mean bed pressure drop over t >= 0.5 s: relative
+  inner_radius  mean inner bed radius over t >= 0.5 s: relative
+  profile       radial solid-fraction profile: L1 difference over the reference's L1 norm
+Cost: cfdDemFoam's CPU time (its ExecutionTime; on 2 ranks the master's times 2), in one run of this
+script (two runs at a time on the 2 cores; CPU time is what such sharing disturbs least).
+
+Output: validation/results/work_precision/ (work_precision.csv, work_precision.json with the
+command, commit and date, wp_<quantity>.png: cost against error with the Pareto front marked).
+Runs are reused when done (results/ and summary.txt of the run folder, same options), so the
+study continues where it stopped.
+
+  validation/work_precision.py [--quick] [--end 1.8] [--jobs 2] [--points a,b,...]
+
+--quick (ctest, label validation): the reference on one bed and the paper's point, 0.5 s each:
+the pipeline end to end (runs, errors, plots), not asserted."""
+import argparse
+import concurrent.futures
+import csv
+import datetime
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, ".."))
+sys.path.insert(0, os.path.join(HERE, "paper"))
+import paper_runs as pr  # noqa: E402  (circulation estimators, run options)
+
+from rfbcoating import results as rr  # noqa: E402
+
+DRIVER = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
+BEDS = {1: os.path.join(ROOT, "cases", "rfb-dem", "run", "reduced-rotating")}
+for _s in (2, 3):
+    BEDS[_s] = os.path.join(ROOT, "cases", "rfb-dem", "run", f"reduced-rotating-seed{_s}")
+REFERENCE = ["--dem-dt", "7.5e-06", "--steps", "5", "--radial-cells", "24", "--voidage", "divided",
+             "--voidage-smoothing", "0.002"]
+# one knob away from the paper's settings (dt 1.5e-5 s = T_d/14, 10 DEM steps per CFD step, 12 radial
+# cells graded 0.5, centre voidage, Ergun/Wen & Yu, viscous, rotating frame, serial), and combinations
+POINTS = {
+    "paper": [],
+    "dt3e-5": ["--dem-dt", "3e-05", "--steps", "5"],
+    "dt7.5e-6": ["--dem-dt", "7.5e-06", "--steps", "20"],
+    "soft-kn1250": ["--kn", "1250", "--dem-dt", "3e-05", "--steps", "5"],
+    "soft-kn500": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "3"],
+    "soft-kn300": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "2"],
+    "steps1": ["--steps", "1"],
+    "steps5": ["--steps", "5"],
+    "steps20": ["--steps", "20"],
+    "steps50": ["--steps", "50"],
+    "radial8": ["--radial-cells", "8"],
+    "radial24": ["--radial-cells", "24"],
+    "tangential60": ["--tangential-cells", "60"],
+    "divided": ["--voidage", "divided"],
+    "smoothed": ["--voidage", "divided", "--voidage-smoothing", "0.002"],
+    "DiFelice": ["--drag", "DiFelice"],
+    "inviscid": ["--inviscid"],
+    "np2": ["--np", "2"],
+    "soft-kn500-steps6-radial8": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6", "--radial-cells", "8"],
+    "soft-kn500-steps6": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6"],
+}
+QUANTITIES = ["cv", "circ_paper", "circ_exact", "drop", "inner_radius", "profile"]
+
+
+def bed(seed):
+    """The spun-up 10 G bed of this seed (cases/rfb-dem, made when missing)."""
+    folder = BEDS[seed]
+    restart = os.path.join(folder, "bed_spunup.restart")
+    if not os.path.exists(restart):
+        print(f"work_precision: spinning up the bed of seed {seed} ({folder})", flush=True)
+        command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0", "--G", "10",
+                   "--run-dir", folder] + ([] if seed == 1 else ["--seed", str(seed)])
+        r = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        if r.returncode != 0 or not os.path.exists(restart):
+            sys.exit(f"work_precision.py: the spin-up of seed {seed} failed (exit {r.returncode})")
+    return restart
+
+
+def run(name, options, seed, end, base):
+    folder = os.path.join(base, f"{name}-seed{seed}")
+    command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--restart", bed(seed)] + options
+    stamp = os.path.join(folder, "work_precision_options.json")
+    if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp) and json.load(open(stamp)) == command[1:]:
+        return folder
+    os.makedirs(folder, exist_ok=True)
+    if os.path.exists(stamp):
+        os.remove(stamp)
+    with open(os.path.join(folder, "driver.log"), "w") as log:
+        r = subprocess.run(command + ["--run-dir", folder], stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+    if r.returncode != 0:
+        print(f"work_precision: {name} seed {seed} failed (exit {r.returncode}): see {folder}/driver.log", flush=True)
+        return None
+    with open(stamp + ".tmp", "w") as f:
+        json.dump(command[1:], f)
+    os.replace(stamp + ".tmp", stamp)
+    print(f"work_precision: {name} seed {seed} done", flush=True)
+    return folder
+
+
+def cost(folder, options):
+    """cfdDemFoam's CPU seconds (ExecutionTime of its log; times the ranks)."""
+    text = open(os.path.join(folder, "log.cfdDemFoam"), errors="replace").read()
+    m = re.findall(r"ExecutionTime = ([0-9.eE+-]+) s\s+ClockTime = ([0-9.eE+-]+) s", text)
+    if not m:
+        return math.nan, math.nan
+    ranks = int(options[options.index("--np") + 1]) if "--np" in options else 1
+    return float(m[-1][0]) * ranks, float(m[-1][1])
+
+
+def quantities(folder):
+    """The quantities of interest of one run."""
+    res = rr.read(os.path.join(folder, "results"))
+    coating = res.coating
+    t, cv = np.asarray(coating["time"], float), np.asarray(coating["cv"], float)
+    exact, paper = pr.circulation_times(folder)
+    drop = res.pressure_drop
+    td, dp = np.asarray(drop["time"], float), np.asarray(drop["dp"], float)
+    height = res.bed_height
+    th, hv = np.asarray(height["time"], float), np.asarray(height["value"], float)
+    prof = res.radial_profile
+    return {"cv_series": (t, cv), "circ_paper": paper["mean_s"], "circ_exact": exact,
+            "drop": float(dp[td >= 0.5].mean()) if (td >= 0.5).any() else float(dp[len(dp) // 2:].mean()),
+            "inner_radius": 0.06 - (float(hv[th >= 0.5].mean()) if (th >= 0.5).any() else float(hv[len(hv) // 2:].mean())),
+            "profile": (np.asarray(prof["r"], float), np.asarray(prof["solid_fraction"], float))}
+
+
+def cv_error(series, ref_t, ref_cv):
+    t, cv = series
+    keep = ref_t >= 0.1
+    mine = np.interp(ref_t[keep], t, cv)
+    return float(np.sqrt(np.mean(((mine - ref_cv[keep]) / ref_cv[keep]) ** 2)))
+
+
+def profile_error(profile, ref_r, ref_phi):
+    r, phi = profile
+    mine = np.interp(ref_r, r, phi)
+    return float(np.trapz(np.abs(mine - ref_phi), ref_r) / np.trapz(np.abs(ref_phi), ref_r))
+
+
+def errors(q, ref):
+    out = {"cv": cv_error(q["cv_series"], ref["cv_t"], ref["cv"]),
+           "profile": profile_error(q["profile"], ref["r"], ref["phi"])}
+    for k in ("circ_paper", "circ_exact", "drop", "inner_radius"):
+        out[k] = abs(q[k] - ref[k]) / abs(ref[k])
+    return out
+
+
+def reference(qs):
+    """The mean of the reference runs, and the noise floor of each quantity (sample standard
+    deviation of the single runs' errors against that mean, with n/(n-1) for the mean they are in)."""
+    t = qs[0]["cv_series"][0]
+    t = t[t <= min(q["cv_series"][0][-1] for q in qs)]
+    cvs = np.array([np.interp(t, *q["cv_series"]) for q in qs])
+    r = qs[0]["profile"][0]
+    phis = np.array([np.interp(r, *q["profile"]) for q in qs])
+    ref = {"cv_t": t, "cv": cvs.mean(axis=0), "r": r, "phi": phis.mean(axis=0)}
+    for k in ("circ_paper", "circ_exact", "drop", "inner_radius"):
+        ref[k] = float(np.mean([q[k] for q in qs]))
+    n = len(qs)
+    floor = {}
+    if n > 1:
+        single = [errors(q, ref) for q in qs]
+        for k in QUANTITIES:
+            floor[k] = float(np.sqrt(np.mean([s[k] ** 2 for s in single]) * n / (n - 1)))
+    return ref, floor
+
+
+def pareto(points):
+    """Indices of the (cost, error) points no other point beats in both."""
+    front = []
+    for i, (c, e) in enumerate(points):
+        if not any((c2 <= c and e2 <= e) and (c2 < c or e2 < e) for j, (c2, e2) in enumerate(points) if j != i):
+            front.append(i)
+    return front
+
+
+def plot(quantity, rows, floor, paper_cost, out):
+    fig, ax = plt.subplots(figsize=(7, 4.6))
+    pts = [(r["cpu_s"], max(r[quantity], 1e-6)) for r in rows]
+    front = set(pareto([(c, e) for c, e in pts]))
+    for i, (r, (c, e)) in enumerate(zip(rows, pts)):
+        ax.scatter([c], [e], color="tab:red" if i in front else "tab:blue", zorder=3, s=30)
+        ax.annotate(r["point"], (c, e), fontsize=6, xytext=(3, 2), textcoords="offset points")
+    fx = sorted((pts[i] for i in front))
+    ax.plot([p[0] for p in fx], [p[1] for p in fx], color="tab:red", lw=1, label="Pareto front")
+    if quantity in floor:
+        ax.axhline(floor[quantity], color="0.4", ls="--", lw=1, label=f"noise floor (3 seeds) {floor[quantity]:.3g}")
+    ax.axvline(paper_cost, color="0.6", ls=":", lw=1, label="paper's settings")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("cfdDemFoam CPU time (s)")
+    ax.set_ylabel(f"error of {quantity} against the reference")
+    ax.legend(fontsize=7)
+    ax.set_title(f"work-precision: {quantity} (reduced RFB, 10 G, 1.8 u_mf)", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, f"wp_{quantity}.png"), dpi=110)
+    plt.close(fig)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--quick", action="store_true")
+    p.add_argument("--end", type=float, default=None)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--points", default=None, help="comma-separated names (default all): " + " ".join(POINTS))
+    a = p.parse_args()
+    end = a.end or (0.5 if a.quick else 1.8)
+    if not end > 0.4 or a.jobs < 1:
+        sys.exit("work_precision.py: --end must be > 0.4 s (the spray opens at 0.3 s) and --jobs >= 1")
+    names = ["paper"] if a.quick else (a.points.split(",") if a.points else list(POINTS))
+    unknown = [n for n in names if n not in POINTS]
+    if unknown:
+        sys.exit(f"work_precision.py: --points: unknown {', '.join(unknown)} (known: {' '.join(POINTS)})")
+    seeds = [1] if a.quick else [1, 2, 3]
+    base = os.path.join(ROOT, "validation", "run", "work-precision-quick" if a.quick else "work-precision")
+    for s in seeds:
+        bed(s)
+    jobs = [("reference", REFERENCE, s) for s in seeds] + [(n, POINTS[n], 1) for n in names]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        done = list(pool.map(lambda j: (j, run(j[0], j[1], j[2], end, base)), jobs))
+    refs = [folder for (name, _, _), folder in done if name == "reference" and folder]
+    if len(refs) != len(seeds):
+        sys.exit("work_precision.py: a reference run failed: no errors without it")
+    ref, floor = reference([quantities(f) for f in refs])
+    rows = []
+    for (name, options, seed), folder in done:
+        if name == "reference" or folder is None:
+            if folder is None:
+                rows.append({"point": name, "options": " ".join(options), "failed": True})
+            continue
+        cpu, wall = cost(folder, options)
+        row = {"point": name, "options": " ".join(options), "cpu_s": cpu, "wall_s": wall, "failed": False}
+        row.update(errors(quantities(folder), ref))
+        rows.append(row)
+    ref_costs = [cost(f, REFERENCE)[0] for f in refs]
+    ok = [r for r in rows if not r["failed"]]
+    paper_cost = next((r["cpu_s"] for r in ok if r["point"] == "paper"), math.nan)
+    for r in ok:
+        r["speedup_vs_paper"] = paper_cost / r["cpu_s"] if r["cpu_s"] else math.nan
+        for k in QUANTITIES:
+            r[k + "_vs_floor"] = r[k] / floor[k] if k in floor and floor[k] > 0 else math.nan
+    out = os.path.join(ROOT, "validation", "run", "work-precision-quick") if a.quick else \
+        os.path.join(ROOT, "validation", "results", "work_precision")
+    os.makedirs(out, exist_ok=True)
+    header = ["point", "options", "failed", "cpu_s", "wall_s", "speedup_vs_paper"] + \
+             [c for k in QUANTITIES for c in (k, k + "_vs_floor")]
+    with open(os.path.join(out, "work_precision.csv.tmp"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=header, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(os.path.join(out, "work_precision.csv.tmp"), os.path.join(out, "work_precision.csv"))
+    for k in QUANTITIES:
+        if ok:
+            plot(k, ok, floor, paper_cost, out)
+    summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
+               "commit": pr.git_commit(), "date": datetime.date.today().isoformat(), "end_s": end,
+               "reference": {"options": " ".join(REFERENCE), "seeds": seeds, "cpu_s": ref_costs,
+                             "values": {k: ref[k] for k in ("circ_paper", "circ_exact", "drop", "inner_radius")},
+                             "cv_at_end": float(ref["cv"][-1])},
+               "noise_floor": floor, "paper_cpu_s": paper_cost,
+               "fronts": {k: [ok[i]["point"] for i in pareto([(r["cpu_s"], r[k]) for r in ok])] for k in QUANTITIES}}
+    with open(os.path.join(out, "work_precision.json.tmp"), "w") as f:
+        json.dump(summary, f, indent=1)
+    os.replace(os.path.join(out, "work_precision.json.tmp"), os.path.join(out, "work_precision.json"))
+    print("%-28s %8s %7s " % ("point", "CPU s", "x paper") + " ".join("%12s" % k for k in QUANTITIES))
+    for r in rows:
+        if r["failed"]:
+            print("%-28s failed" % r["point"])
+            continue
+        cells = []
+        for k in QUANTITIES:
+            below = k in floor and r[k] < floor[k]
+            cells.append("%12s" % (("<floor " if below else "") + "%.3g" % r[k]))
+        print("%-28s %8.1f %7.2f " % (r["point"], r["cpu_s"], r["speedup_vs_paper"]) + " ".join(cells))
+    print("%-28s %8s %7s " % ("noise floor", "", "") + " ".join("%12.3g" % floor.get(k, math.nan) for k in QUANTITIES))
+    print(f"work_precision: wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
