@@ -116,6 +116,12 @@ add_test(NAME cfdDemFoam_divergence_stops_with_a_message
           --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH} --project-dir ${RFB_OPENFOAM_PROJECT_DIR})
 set_tests_properties(cfdDemFoam_divergence_stops_with_a_message PROPERTIES LABELS integration TIMEOUT 600)
 
+# --preset fast|accurate of the RFB driver: the preset's numerics in the case, the study's measured
+# speed and errors in summary.txt, explicit options winning (tests/tools/preset_run.py).
+add_test(NAME rfb_driver_presets_set_the_numerics_and_report_them
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/preset_run.py)
+set_tests_properties(rfb_driver_presets_set_the_numerics_and_report_them PROPERTIES LABELS integration TIMEOUT 900)
+
 # A short coupled run (reduced RFB, 5 CFD steps) clean under valgrind memcheck in our code; what it
 # reports inside Debian's libraries is listed (tests/tools/memcheck_coupled.py, docs/sanitizers.md).
 add_test(NAME cfdDemFoam_reduced_rfb_clean_under_memcheck

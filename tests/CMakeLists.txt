@@ -86,6 +86,12 @@ add_test(NAME stability_map_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/stability_map.py --quick)
 set_tests_properties(stability_map_quick PROPERTIES LABELS validation TIMEOUT 900 RUN_SERIAL TRUE)
 
+# The work-precision study (validation/work_precision.py); quick: the reference on one bed and the
+# paper's point for 0.5 s: runs, errors, fronts and plots end to end (not asserted).
+add_test(NAME work_precision_pipeline_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/work_precision.py --quick)
+set_tests_properties(work_precision_pipeline_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
+
 # The guards' cost per step in instructions (validation/guard_overhead.py, valgrind callgrind):
 # each below 1 % of a CFD step; quick: 4 and 8 CFD steps.
 add_test(NAME guard_overhead_below_one_percent_quick

@@ -24,6 +24,9 @@ Maps (--maps, comma-separated; default all):
                  1 G, which rfb-umf takes for the conventional bed)
   cells-voidage  radial cell size / d 1-5 (uniform radial cells) x voidage method centre, divided
   steps-u0       DEM steps per CFD step 1-200 x u0 / u_mf 1.8, 3
+  fb-dt          the conventional FB (cases/fb-paper --reduced, 1 G, 1.8 u_mf, its settled bed):
+                 DEM step / T_d 0.05-0.2, the CFD step held near the paper's
+  fb-steps       the FB: DEM steps per CFD step 1-200 at the paper's DEM step
 
 Every run starts from the bed spun up at 10 G (cases/rfb-dem, made when missing) and lasts
 --end s (default 0.1, gas ramp 0.02 s). A run whose verdict.json exists is not run again, so an
@@ -55,6 +58,7 @@ from rfbcoating import params  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
 DRIVER = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
+FB_DRIVER = os.path.join(ROOT, "cases", "fb-paper", "Allrun")
 PAPER = params.read()
 CFD_STEP = 10 * PAPER["dt"]  # s, the paper's coupling interval (10 DEM steps of 1.5e-5 s)
 VERLET_PAIR = 1.0 / (math.pi * math.sqrt(2.0))  # dt/T_d, coupling/StabilityLimits.h (0.225)
@@ -98,12 +102,19 @@ def runs_of(name, quick):
             for k in (1, 1.5, 2, 3, 5):
                 n = max(1, round(span / (k * PAPER["d"])))
                 out.append((f"cell{k:g}d-{v}", span / n / PAPER["d"], v, ["--radial-cells", str(n), "--grading", "1", "--voidage", v]))
+    elif name == "fb-dt":
+        for r in (0.05, PAPER["dt"] / vibration_period(PAPER["kn"]), 0.1, 0.15, 0.16, 0.175, 0.2):
+            dt, steps = dem_point(r, PAPER["kn"])
+            out.append((f"dt{r:.4g}", r, PAPER["kn"], ["--dem-dt", repr(dt), "--steps", str(steps)]))
+    elif name == "fb-steps":
+        for s in (1, 10, 50, 100, 200):
+            out.append((f"steps{s}", s, 1.8, ["--steps", str(s)]))
     elif name == "steps-u0":
         for m in (1.8, 3.0):
             for s in (1, 10, 50, 100, 200):
                 out.append((f"steps{s}-u{m:g}", s, m, ["--steps", str(s), "--umf-multiple", str(m)]))
     else:
-        sys.exit(f"stability_map.py: --maps: unknown map '{name}' (known: dt-kn G-u0 cells-voidage steps-u0)")
+        sys.exit(f"stability_map.py: --maps: unknown map '{name}' (known: dt-kn G-u0 cells-voidage steps-u0 fb-dt fb-steps)")
     return out
 
 
@@ -182,13 +193,16 @@ def classify(folder, status, timed_out, dt, kn):
     volume = max(floats(r"solid volume error ([^,\s]+)", text), default=float("nan"))
     imbalance = max(floats(r"exchange imbalance ([^,\s]+)", text), default=float("nan"))
     outside = max(floats(r"outside mesh ([0-9]+)", text), default=0)
+    # thermo rows under a header that ends in guard[4] (the largest overlap; the RFB and FB scripts)
+    header = next((l.split() for l in dem.splitlines() if l.split()[:2] == ["Step", "Time"] and l.split()[-1] == "guard[4]"), [])
     thermo = [l.split() for l in dem.splitlines() if re.match(r"^\s*\d+\s+[-0-9.eE+]+\s+\d+\s", l)]
-    overlaps = [float(r[-1]) for r in thermo if len(r) == 10 and re.match(r"^[-+0-9.eE]+$", r[-1])]
+    thermo = [r for r in thermo if header and len(r) == len(header)]
+    overlaps = [float(r[-1]) for r in thermo if re.match(r"^[-+0-9.eE]+$", r[-1])]
     overlap = max(overlaps, default=float("nan"))
     warned = re.search(r"Fix stability/guard: particles .*? overlap by ([0-9.eE+-]+)", dem)
     if warned:
         overlap = max(overlap, float(warned.group(1))) if math.isfinite(overlap) else float(warned.group(1))
-    atoms = [int(r[2]) for r in thermo if len(r) == 10]
+    atoms = [int(r[2]) for r in thermo]
     lost = (atoms[0] - min(atoms)) if atoms else 0
     e, e_worst = restitution(dt, kn, folder)
     reason = ""
@@ -243,8 +257,12 @@ def run_one(spec, base, end, quick):
     name, x, y, options = spec
     folder = os.path.join(base, name)
     done = os.path.join(folder, "verdict.json")
-    command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end),
-               "--restart", BED] + ([] if "--guards" in options else ["--guards", "warn"]) + options
+    guards = [] if "--guards" in options else ["--guards", "warn"]
+    if os.path.basename(base).startswith("fb-"):  # the FB from its settled bed (made by its driver when missing)
+        command = [FB_DRIVER, "--reduced", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end)] + guards + options
+    else:
+        command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end),
+                   "--restart", BED] + guards + options
     if os.path.exists(done):
         v = json.load(open(done))
         if v.get("command") == command[1:]:
@@ -291,7 +309,8 @@ def spun_up_bed():
 
 COLOURS = {"stable": "tab:green", "inaccurate": "tab:orange", "failed": "tab:red"}
 AXES = {"dt-kn": ("DEM step / T_d (eq. 17)", "k_n (N/m)"), "G-u0": ("G", "u0 / u_mf (annulus)"),
-        "cells-voidage": ("radial cell size / d", "voidage method"), "steps-u0": ("DEM steps per CFD step", "u0 / u_mf (annulus)")}
+        "cells-voidage": ("radial cell size / d", "voidage method"), "steps-u0": ("DEM steps per CFD step", "u0 / u_mf (annulus)"),
+        "fb-dt": ("DEM step / T_d (eq. 17)", "k_n (N/m)"), "fb-steps": ("DEM steps per CFD step", "u0 / u_mf (Wen & Yu, 1 G)")}
 
 
 def plot(name, rows, out):
@@ -305,16 +324,17 @@ def plot(name, rows, out):
             label += "*"
         ax.annotate(label, (x, yi), ha="center", va="center", fontsize=8, zorder=4)
         # what the knob moves: the worst restitution (dt-kn), the gas Courant number (the others)
-        note = (f"e {v['restitution_worst']:.2f}" if name == "dt-kn" else f"Co {v['courant_max']:.2g}")
-        if math.isfinite(v["restitution_worst"] if name == "dt-kn" else v["courant_max"]) and v["verdict"] != "failed":
+        dem_map = name in ("dt-kn", "fb-dt")
+        note = (f"e {v['restitution_worst']:.2f}" if dem_map else f"Co {v['courant_max']:.2g}")
+        if math.isfinite(v["restitution_worst"] if dem_map else v["courant_max"]) and v["verdict"] != "failed":
             below = sorted({r[1] for r in rows}).index(x) % 2 == 0  # alternate: neighbours do not overlap
             ax.annotate(note, (x, yi - 0.25 if below else yi + 0.25), ha="center", va="top" if below else "bottom",
                         fontsize=6, zorder=4)
     ax.set_yticks(range(len(ys)))
     ax.set_yticklabels([f"{y:g}" if not isinstance(y, str) else y for y in ys])
-    if name in ("G-u0", "steps-u0", "dt-kn"):
-        ax.set_xscale("log" if name != "dt-kn" else "linear")
-    if name == "dt-kn":
+    if name in ("G-u0", "steps-u0", "fb-steps"):
+        ax.set_xscale("log")
+    if name in ("dt-kn", "fb-dt"):
         ax.axvline(0.1, color="0.4", ls="--", lw=1)
         ax.axvline(CHAIN, color="tab:red", ls="-.", lw=1)
         ax.axvline(VERLET_PAIR, color="0.4", ls=":", lw=1)
@@ -326,7 +346,8 @@ def plot(name, rows, out):
     ax.set_ylabel(AXES[name][1])
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, markeredgecolor="k", label=k) for k, c in COLOURS.items()]
     ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), title="* default guard\n  stops it", title_fontsize=7)
-    ax.set_title(f"stability map {name}: reduced RFB, 10 G bed, short coupled runs", fontsize=9)
+    ax.set_title(f"stability map {name}: " + ("reduced FB, 1 G" if name.startswith("fb-") else "reduced RFB, 10 G bed")
+                 + ", short coupled runs", fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, f"map_{name}.png"), dpi=110)
@@ -349,7 +370,7 @@ def commit():
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true")
-    p.add_argument("--maps", default="dt-kn,G-u0,cells-voidage,steps-u0")
+    p.add_argument("--maps", default="dt-kn,G-u0,cells-voidage,steps-u0,fb-dt,fb-steps")
     p.add_argument("--end", type=float, default=None)
     p.add_argument("--jobs", type=int, default=2)
     a = p.parse_args()
@@ -399,16 +420,19 @@ def main():
                             "response_time_packed_s": {f"{m:g} u_mf (10 G)": response_time(m * 2.25977) for m in (1.0, 1.8, 3.0)},
                             "coupling_interval_s": {str(s): s * PAPER["dt"] for s in (1, 10, 200)}},
                "counts": {m: {k: sum(1 for r in results[m] if r[3]["verdict"] == k) for k in COLOURS} for m in maps}}
-    if "dt-kn" in maps:
+    for m in ("dt-kn", "fb-dt"):
+        if m not in maps:
+            continue
         boundary = {}
-        for kn in sorted({r[2] for r in results["dt-kn"]}):
-            row = sorted((r for r in results["dt-kn"] if r[2] == kn), key=lambda r: r[1])
+        for kn in sorted({r[2] for r in results[m]}):
+            row = sorted((r for r in results[m] if r[2] == kn), key=lambda r: r[1])
             boundary[f"{kn:g}"] = {"largest stable dt/T_d": max((r[1] for r in row if r[3]["verdict"] == "stable"), default=None),
                                    "largest finished dt/T_d": max((r[1] for r in row if r[3]["verdict"] != "failed"), default=None),
                                    "smallest failed dt/T_d": min((r[1] for r in row if r[3]["verdict"] == "failed"), default=None)}
-        summary["dt_boundary"] = boundary
-    # the gas Courant number where the DEM step is the paper's (the other maps): what finished, what failed
-    paper_step = [r[3] for m in maps if m != "dt-kn" for r in results[m] if abs(r[3]["dt_over_Td"] - 0.0704) < 1e-3]
+        summary["dt_boundary" if m == "dt-kn" else "fb_dt_boundary"] = boundary
+    # the gas Courant number where the DEM step is the paper's (the RFB's other maps): what finished, what failed
+    paper_step = [r[3] for m in maps if m not in ("dt-kn", "fb-dt", "fb-steps") for r in results[m]
+                  if abs(r[3]["dt_over_Td"] - 0.0704) < 1e-3]
     finite = lambda v: v["courant_max"] if math.isfinite(v["courant_max"]) else float("inf")
     summary["courant_boundary"] = {
         "largest Co of a stable run": max((finite(v) for v in paper_step if v["verdict"] == "stable"), default=None),

@@ -52,6 +52,45 @@ dem_numerics_finish() {
     return 0
 }
 
+# --preset fast|paper|accurate: the numerics of the work-precision study (validation/work_precision.py,
+# its result validation/results/work_precision/work_precision.json, docs/work-precision.md).
+# preset_defaults ARGS... (call it after the driver's defaults, before its option parse) sets the
+# defaults of demDt, steps, radialCells, voidage and smoothing from the preset named in ARGS, so that
+# an option given on the command line still wins; preset_report FILE appends to FILE (summary.txt)
+# what the study measured for the preset.
+preset=paper
+PRESETS_USAGE="  --preset fast|paper|accurate  numerics from the work-precision study (default paper; docs/work-precision.md):
+                     paper: Table 2 (DEM step 1.5e-5 s, 10 DEM steps per CFD step, 12 radial cells,
+                       centre voidage); fast: DEM step 3e-5 s (T_d/7), 5 steps per CFD step;
+                       accurate: DEM step 7.5e-6 s, 5 steps per CFD step, 24 radial cells, divided
+                       voidage smoothed over 2 mm; explicit options override the preset's"
+preset_defaults() {
+    local prev="" arg
+    for arg in "$@"; do [[ "$prev" == --preset ]] && preset="$arg"; prev="$arg"; done
+    case "$preset" in
+        paper) ;;
+        fast) demDt=3e-05 steps=5 ;;
+        accurate) demDt=7.5e-06 steps=5 radialCells=24 voidage=divided smoothing=0.002 ;;
+        *) die "--preset must be fast, paper or accurate, got '$preset'" ;;
+    esac
+}
+preset_report() {
+    "$PYTHON" - "$ROOT/validation/results/work_precision/work_precision.json" "$preset" >> "$1" <<'PY' || true
+import json, sys
+study = json.load(open(sys.argv[1]))
+p, floor = study["presets"][sys.argv[2]], study["noise_floor"]
+line = f"preset {sys.argv[2]} ({study['presets']['rule_fast'] if sys.argv[2] == 'fast' else 'see docs/work-precision.md'}): "
+line += f"measured on the reduced RFB at 10 G, 1.8 u_mf ({sys.argv[1].split('/validation/')[-1]}, {study['date']}): "
+line += f"{p['speedup_vs_paper']:.2f}x the paper's speed"
+if isinstance(p["errors"], dict):
+    line += "; error against the reference: " + ", ".join(
+        f"{k} {100 * v:.1f} % (noise floor {100 * floor[k]:.1f} %)" for k, v in p["errors"].items())
+else:
+    line += "; it is the reference"
+print(line)
+PY
+}
+
 mpi_launch() {  # mpi_launch N: sets the array launch to the command prefix that starts N MPI ranks
     command -v "$MPIEXEC" >/dev/null ||
         die "--np $1 needs the MPI launcher '$MPIEXEC' (apt-get install openmpi-bin, or set RFB_MPIEXEC)"

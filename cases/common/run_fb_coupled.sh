@@ -33,6 +33,7 @@ Usage: Allrun [options]
   --fluid-velocity cell|interpolated   gas velocity at the particle (default cell, the paper's)
   --steps N          DEM steps per CFD step (default 10)
 $(dem_numerics_usage)
+$PRESETS_USAGE (the FB keeps its --cell)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1, as the RFB's; 0: at once)
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
                      bed_settled.restart of the settle folder, made when missing or when its
@@ -66,6 +67,7 @@ USAGE
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
 write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0 smoothing=0
+preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --case) need "$@"; caseDir="$2"; shift 2 ;;
@@ -81,6 +83,7 @@ while [[ $# -gt 0 ]]; do
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
+        --preset) need "$@"; shift 2 ;;  # applied by preset_defaults
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --settle) need "$@"; settle="$2"; shift 2 ;;
@@ -275,3 +278,4 @@ foamToVTK -case "$runDir" > "$runDir/log.foamToVTK" 2>&1 || echo "Allrun: warnin
 "$PYTHON" "$COMMON/write_results.py" "$runDir" --kind fb --case "$(basename "$caseDir")" --G 1 \
     --u0-over-umf "$multiple" --notes "$variant bed, model $model, voidage $voidage" ||
     die "$runDir/results: rfb-results/1 not written or not valid (write_results.py)"
+preset_report "$runDir/summary.txt"

@@ -40,6 +40,7 @@ Usage: Allrun [options]
                      interpolated: cell-point interpolation at the particle's position)
   --steps N          DEM steps per CFD step (default 10)
 $(dem_numerics_usage)
+$PRESETS_USAGE
   --radial-cells N   gas cells across the annulus (default 12, the paper's); --grading G the radial
                      width of the cell at the wall over that at the filter (default 0.5: finer at
                      the wall, where the bed is); --tangential-cells N, a multiple of 3 (default 30)
@@ -67,6 +68,7 @@ USAGE
 }
 
 drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
         --variant) need "$@"; variant="$2"; shift 2 ;;
@@ -90,6 +92,7 @@ while [[ $# -gt 0 ]]; do
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
         --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
+        --preset) need "$@"; shift 2 ;;  # applied by preset_defaults
         --radial-cells) need "$@"; radialCells="$2"; shift 2 ;;
         --tangential-cells) need "$@"; tangentialCells="$2"; shift 2 ;;
         --grading) need "$@"; grading="$2"; shift 2 ;;
@@ -248,3 +251,5 @@ postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeC
 "$PYTHON" "$COMMON/write_results.py" "$runDir" --kind rfb --case "$(basename "$caseDir")" --G "$G" --u0 "$u0" \
     --u0-over-umf "$multiple" --notes "$variant slice, $frame frame, model $model, voidage $voidage, umf $umf" ||
     die "$runDir/results: rfb-results/1 not written or not valid (write_results.py)"
+preset_report "$runDir/summary.txt"
+echo "Allrun: $(tail -1 "$runDir/summary.txt")"

@@ -29,6 +29,8 @@ CASES = [
     (RFB, ["--kn", "stiff"], "--kn expects a non-negative number, got 'stiff'"),
     (RFB, ["--drag", "Stokes"], "--drag must be ErgunWenYu, DiFelice or Beetstra, got 'Stokes'"),
     (RFB, ["--drag", "DiFelice"], "--drag DiFelice needs --umf annulus or wenyu"),
+    (RFB, ["--preset", "turbo"], "--preset must be fast, paper or accurate, got 'turbo'"),
+    (FB, ["--preset", "slow"], "--preset must be fast, paper or accurate, got 'slow'"),
     (RFB, ["--guards", "off"], "--guards must be stop or warn, got 'off'"),
     (RFB, ["--radial-cells", "0"], "--radial-cells expects a positive integer, got '0'"),
     (RFB, ["--tangential-cells", "1.5"], "--tangential-cells expects a positive integer, got '1.5'"),
