@@ -138,7 +138,7 @@ set_tests_properties(cfdDemFoam_full_disk_and_read_only_folder_stop_with_a_messa
   LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 # ... and the entries of a LIGGGHTS-hosting case, on the single-particle column.
-foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint lostParticle demTimeStepTooLong)
+foreach(entry reservedVariable checkpointsKept startWithoutCheckpoint lostParticle demTimeStepTooLong outsideMesh)
   add_test(NAME cfdDemFoam_bad_input_${entry}
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/solver_bad_input.py
             --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH}

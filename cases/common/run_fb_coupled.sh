@@ -152,6 +152,11 @@ if [[ -z "$restart" ]]; then
     fi
     restart="$settleDir/bed_settled.restart"
     info="$settleDir/run_info.txt"
+    # one settle per folder: a second driver that needs it (two runs started together) waits for the
+    # first's, instead of settling into the same files at once
+    mkdir -p "$(dirname "$settleDir")"
+    exec 8> "$settleDir.lock"
+    flock 8 || die "cannot lock $settleDir.lock"
     if [[ -f "$restart" && -f "$info" ]] && same "$(key depth "$info")" "$depth" && same "$(key height "$info")" "$height" \
         && same "$(key settle "$info")" "$settle" && [[ -n "$(key bed_height "$info")" ]]; then
         echo "Allrun: using the settled bed $restart"
@@ -176,6 +181,7 @@ if [[ -z "$restart" ]]; then
         "$PYTHON" "$FBDIR/settle_post.py" "$settleDir" || die "settle post-processing failed"
         echo "Allrun: settle took $wall s"
     fi
+    exec 8>&-
 fi
 [[ -f "$restart" ]] || die "settled DEM bed $restart not found"
 restart="$(cd "$(dirname "$restart")" && pwd)/$(basename "$restart")"

@@ -147,6 +147,10 @@ if [[ -z "$restart" ]]; then
     bedDir="$ROOT/cases/rfb-dem/run/$variant-$frame"
     awk -v g="$G" 'BEGIN { exit !(g == 10) }' || bedDir="$bedDir-G$G"
     restart="$bedDir/bed_spunup.restart"
+    # one spin-up per bed: a second driver that needs it waits for the first's
+    mkdir -p "$(dirname "$bedDir")"
+    exec 8> "$bedDir.lock"
+    flock 8 || die "cannot lock $bedDir.lock"
     if [[ ! -f "$restart" ]]; then
         echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only, $G G)"
         demArgs=(--frame "$frame" --coat 0 --np "$np" --G "$G" --run-dir "$bedDir")
@@ -154,6 +158,7 @@ if [[ -z "$restart" ]]; then
         "$ROOT/cases/rfb-dem/Allrun" "${demArgs[@]}" ||
             { status=$?; echo "Allrun: error: the spin-up (cases/rfb-dem/Allrun) failed with exit status $status" >&2; exit "$status"; }
     fi
+    exec 8>&-
 fi
 [[ -f "$restart" ]] || die "spun-up DEM bed $restart not found"
 restart="$(cd "$(dirname "$restart")" && pwd)/$(basename "$restart")"

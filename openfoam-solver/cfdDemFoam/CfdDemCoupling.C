@@ -73,6 +73,7 @@ CfdDemCoupling::CfdDemCoupling
     boundedCells_(0),
     lastImbalance_(0),
     largestCourant_(0),
+    warnedOutside_(false),
     particleVolume_(0),
     outsideVolume_(0),
     volumeError_(0),
@@ -518,6 +519,17 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
     outsideParticles_ = returnReduce(outside, sumOp<label>());
     particleVolume_ = returnReduce(particleVolume, sumOp<scalar>());
     outsideVolume_ = returnReduce(outsideVolume, sumOp<scalar>());
+    if (outsideParticles_ > 0 && !warnedOutside_)
+    {
+        // not a stop: a DEM box larger than the gas mesh may hold particles the gas never sees on
+        // purpose; but the voidage and the drag then miss them, which the user should know
+        warnedOutside_ = true;
+        WarningInFunction
+            << outsideParticles_ << " particles are outside the gas mesh at time " << mesh_.time().timeName()
+            << " (reported once; the progress lines count them as 'outside mesh'): no gas force acts on them "
+            << "and their volume is not in the voidage. The DEM walls should keep the particles inside the mesh"
+            << endl;
+    }
 
     const int width = 8;
     const std::vector<double> got = router_->send(records, width, destinations);

@@ -137,6 +137,7 @@ private:
     label boundedCells_;
     scalar lastImbalance_;
     scalar largestCourant_;  // the gas Courant number, largest so far
+    bool warnedOutside_;     // the warning about particles outside the mesh was given
     std::string courantNote() const;  // for the checks' messages
     scalar particleVolume_, outsideVolume_, volumeError_;
     scalar demSeconds_, couplingSeconds_;

@@ -224,7 +224,7 @@ def main():
         # conservation, end to end: solid volume in the cells and drag exchanged both to round-off
         last = progress[-1]
         volume_error = float(last.split("solid volume error ")[1].split(",")[0])
-        imbalance = float(last.split("exchange imbalance ")[1].split()[0])
+        imbalance = float(last.split("exchange imbalance ")[1].split()[0].rstrip(","))
         if not (0 <= volume_error <= 1e-12) or not (imbalance <= 1e-12):
             failures.append(f"conservation broken: solid volume error {volume_error}, exchange imbalance {imbalance}")
         if failures:

@@ -63,6 +63,10 @@ CASES = {
     "demTimeStepTooLong": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
                            "cfdDemFoam: LIGGGHTS stopped the run: ERROR: Fix stability/guard: the DEM time step 0.0001 s",
                            "log.liggghts"),
+    # not an error: a particle above the gas mesh (the DEM box is taller) is warned about once, and the
+    # run goes on (WARNS)
+    "outsideMesh": ("demStepsPerCfdStep  10;", "demStepsPerCfdStep  10;",
+                    "1 particles are outside the gas mesh at time", "no gas force acts on them"),
     "frozenFile": ('file "$FOAM_CASE/constant/particles.dat";', 'file "$FOAM_CASE/constant/none.dat";', "cannot read frozen particles from", "constant/none.dat"),
 }
 PARTICLES = {"overfilledCell": ["0.0101 0.0101 0.0501 0.002"] * 50}
@@ -74,10 +78,15 @@ DEM_PARTICLES = {"lostParticle": ["include {common}/paper_dem.in", "include {com
                  "demTimeStepTooLong": ["include {common}/paper_dem.in", "include {common}/contact_law.in",
                                         "create_atoms 1 single 0.005 0.005 0.05 units box",
                                         "set atom 1 diameter 0.002 density 1373", "fix integr all nve/sphere",
-                                        "fix guard all stability/guard"]}
+                                        "fix guard all stability/guard"],
+                 "outsideMesh": ["include {common}/paper_dem.in", "include {common}/contact_law.in",
+                                 "create_atoms 1 single 0.005 0.005 0.25 units box",
+                                 "set atom 1 diameter 0.002 density 1373"]}
+# a warning, not an error: the run must finish (exit 0) and say it
+WARNS = {"outsideMesh"}
 # stopped by LIGGGHTS (exit 1 from inside it), not by a FOAM FATAL error: the solver's stderr line
 LIGGGHTS_STOPS = {"demTimeStepTooLong"}
-NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile", "lostParticle", "demTimeStepTooLong"}  # their error names no couplingProperties line
+NOT_IN_DICTIONARY = {"overfilledCell", "noParallel", "frozenFile", "lostParticle", "demTimeStepTooLong", "outsideMesh"}  # their error names no couplingProperties line
 STARTED_LATE = {"startWithoutCheckpoint"}  # 0/ copied to 0.05/, controlDict startTime 0.05
 
 
@@ -138,6 +147,11 @@ def main():
         except subprocess.TimeoutExpired:
             sys.exit("cfdDemFoam hung")
     out = r.stdout + r.stderr
+    if a.entry in WARNS:
+        if r.returncode != 0 or not all(e in out for e in expected):
+            sys.exit(f"expected exit 0 and {' ... '.join(map(repr, expected))}; got exit {r.returncode}:\n{out[-1500:]}")
+        print("ok: exit 0: " + next(l.strip() for l in out.splitlines() if expected[0] in l))
+        return
     if r.returncode == 0:
         sys.exit(f"bad {a.entry} accepted")
     if r.returncode < 0 or r.returncode >= 128:  # killed by a signal, directly or through a shell/MPI
