@@ -92,6 +92,12 @@ add_test(NAME work_precision_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/work_precision.py --quick)
 set_tests_properties(work_precision_pipeline_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 
+# Cv beyond the simulated time (validation/cv_prediction.py); quick: the committed 5 s run predicted
+# from its own first 1.5 s (no run).
+add_test(NAME cv_prediction_from_a_short_run_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/cv_prediction.py --quick)
+set_tests_properties(cv_prediction_from_a_short_run_quick PROPERTIES LABELS validation TIMEOUT 600)
+
 # The guards' cost per step in instructions (validation/guard_overhead.py, valgrind callgrind):
 # each below 1 % of a CFD step; quick: 4 and 8 CFD steps.
 add_test(NAME guard_overhead_below_one_percent_quick
