@@ -30,8 +30,10 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
-sys.path.insert(0, HERE)
-import stability_map as sm  # noqa: E402  (the bed, the build's bin/)
+from rfbcoating import params, runs
+
+DRIVER = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
+DT = params.read()["dt"]  # the paper's DEM step
 
 GUARDS = {"fix stability/guard (every 100)": "FixStabilityGuard::end_of_step",
           "lost-particle check": "CfdDemCoupling::checkParticlesKept",
@@ -42,8 +44,7 @@ TARGET = 0.01
 
 def make_case(folder):
     """A complete coupled case of the paper's settings (the driver's, run for 30 CFD steps)."""
-    sm.spun_up_bed()
-    r = subprocess.run([sm.DRIVER, "--umf", "annulus", "--end", "0.0045", "--restart", sm.BED, "--run-dir", folder],
+    r = subprocess.run([DRIVER, "--umf", "annulus", "--end", "0.0045", "--restart", runs.spun_up_bed(), "--run-dir", folder],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, stdin=subprocess.DEVNULL)
     if r.returncode != 0:
         sys.exit(f"guard_overhead.py: the case driver failed:\n{r.stdout[-2000:]}")
@@ -57,7 +58,7 @@ def profile(case, steps, every, out):
     shutil.rmtree(os.path.join(case, "checkpoints"), ignore_errors=True)
     control = os.path.join(case, "system", "controlDict")
     text = open(control).read()
-    end = steps * 10 * sm.PAPER["dt"]
+    end = steps * 10 * DT
     text = re.sub(r"\nendTime\s+[^;]+;", f"\nendTime         {end!r};", text)
     text = re.sub(r"\nwriteInterval\s+[^;]+;", f"\nwriteInterval   {end!r};", text)
     open(control, "w").write(text)
@@ -68,7 +69,7 @@ def profile(case, steps, every, out):
     output = os.path.join(out, f"callgrind.{steps}.{every}")
     env = dict(os.environ, WM_PROJECT_DIR="/usr/share/openfoam")
     r = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={output}",
-                        os.path.join(sm.bin_dir(), "cfdDemFoam"), "-case", case],
+                        os.path.join(runs.build_bin(), "cfdDemFoam"), "-case", case],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env, stdin=subprocess.DEVNULL)
     if r.returncode != 0 or "\nEnd" not in r.stdout:
         sys.exit(f"guard_overhead.py: cfdDemFoam under callgrind failed (exit {r.returncode}):\n{r.stdout[-2000:]}")
@@ -120,7 +121,7 @@ def main():
                 failures.append(f"{label} costs {100 * share:.3f} % of a step (target < 1 %)")
         rows.setdefault("_step", {})[f"every {every}"] = step
     result = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-              "commit": sm.commit(), "date": datetime.date.today().isoformat(),
+              "commit": runs.git_commit(), "date": datetime.date.today().isoformat(),
               "machine": "instruction counts (valgrind callgrind): independent of load", "cfd_steps": [n1, n2],
               "dem_steps_per_cfd_step": 10, "particles": 3529, "target_share": TARGET, "guards": rows}
     if not a.quick:

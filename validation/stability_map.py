@@ -53,7 +53,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from rfbcoating import params  # noqa: E402
+from rfbcoating import params, runs  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
@@ -160,7 +160,7 @@ run {steps}
 variable relative equal vx[2]-vx[1]
 print "relative velocity after: ${{relative}}"
 """)
-    binary = os.path.join(bin_dir(), "liggghts-rfb")
+    binary = os.path.join(runs.build_bin(), "liggghts-rfb")
     r = subprocess.run([binary, "-in", script, "-log", "none", "-echo", "none"], cwd=work,
                        capture_output=True, text=True, timeout=120)
     m = re.search(r"relative velocity after: (\S+)", r.stdout)
@@ -168,15 +168,6 @@ print "relative velocity after: ${{relative}}"
         return float("nan")
     value = float(m.group(1))  # separating speed after a closing speed of 1 m/s: e itself
     return value if math.isfinite(value) else float("nan")
-
-
-def bin_dir():
-    if os.environ.get("RFB_BIN"):
-        return os.environ["RFB_BIN"]
-    try:
-        return os.path.join(open(os.path.join(ROOT, ".rfb-build-dir")).read().strip(), "bin")
-    except OSError:
-        return os.path.join(ROOT, "build", "bin")
 
 
 def floats(pattern, text):
@@ -262,7 +253,7 @@ def run_one(spec, base, end, quick):
         command = [FB_DRIVER, "--reduced", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end)] + guards + options
     else:
         command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--ramp", "0.02", "--coat-start", repr(end),
-                   "--restart", BED] + guards + options
+                   "--restart", runs.spun_up_bed()] + guards + options
     if os.path.exists(done):
         v = json.load(open(done))
         if v.get("command") == command[1:]:
@@ -291,20 +282,6 @@ def run_one(spec, base, end, quick):
     print(f"stability_map: {name}: {v['verdict']}{' (' + v['reason'] + ')' if v['reason'] else ''}; dt/T_d {v['dt_over_Td']:.3g}, "
           f"overlap {v['largest_overlap']:.3g}, e {v['restitution']:.3f} (worst {v['restitution_worst']:.3f}), Co {v['courant_max']:.3g}", flush=True)
     return name, x, y, v
-
-
-BED_DIR = os.path.join(ROOT, "cases", "rfb-dem", "run", "reduced-rotating")
-BED = os.path.join(BED_DIR, "bed_spunup.restart")
-
-
-def spun_up_bed():
-    """The 10 G bed every run starts from (the one cases/rfb-reduced uses), spun up when missing."""
-    if not os.path.exists(BED):
-        print(f"stability_map: no spun-up bed at {BED}: running cases/rfb-dem (spin-up only, 10 G)", flush=True)
-        r = subprocess.run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0",
-                            "--G", "10", "--run-dir", BED_DIR], stdin=subprocess.DEVNULL)
-        if r.returncode != 0 or not os.path.exists(BED):
-            sys.exit(f"stability_map.py: the spin-up failed (exit {r.returncode})")
 
 
 COLOURS = {"stable": "tab:green", "inaccurate": "tab:orange", "failed": "tab:red"}
@@ -362,11 +339,6 @@ def response_time(u0):
     return PAPER["rho"] * (1 - eps) / beta
 
 
-def commit():
-    r = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
-    return r.stdout.strip() or "unknown"
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true")
@@ -380,7 +352,7 @@ def main():
     base = os.path.join(ROOT, "validation", "run", "stability-quick" if a.quick else "stability")
     maps = ["quick"] if a.quick else a.maps.split(",")
     specs = {m: runs_of(m, a.quick) for m in maps}
-    spun_up_bed()
+    runs.spun_up_bed()  # made once, before the runs that share it
     results = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         futures = {m: [pool.submit(run_one, s, os.path.join(base, m), end, a.quick) for s in specs[m]] for m in maps}
@@ -414,7 +386,7 @@ def main():
     for m in maps:
         plot(m, results[m], out)
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-               "commit": commit(), "date": datetime.date.today().isoformat(), "end_s": end,
+               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "end_s": end,
                "textbook": {"paper_dt_over_Td": 0.1, "verlet_pair_dt_over_Td": VERLET_PAIR,
                             "verlet_chain_dt_over_Td": CHAIN, "courant": 1.0,
                             "response_time_packed_s": {f"{m:g} u_mf (10 G)": response_time(m * 2.25977) for m in (1.0, 1.8, 3.0)},

@@ -47,15 +47,9 @@ import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
-sys.path.insert(0, os.path.join(HERE, "paper"))
-import paper_runs as pr  # noqa: E402  (circulation estimators, run options)
-
-from rfbcoating import results as rr  # noqa: E402
+from rfbcoating import results as rr, runs  # noqa: E402
 
 DRIVER = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
-BEDS = {1: os.path.join(ROOT, "cases", "rfb-dem", "run", "reduced-rotating")}
-for _s in (2, 3):
-    BEDS[_s] = os.path.join(ROOT, "cases", "rfb-dem", "run", f"reduced-rotating-seed{_s}")
 REFERENCE = ["--dem-dt", "7.5e-06", "--steps", "5", "--radial-cells", "24", "--voidage", "divided",
              "--voidage-smoothing", "0.002"]
 # one knob away from the paper's settings (dt 1.5e-5 s = T_d/14, 10 DEM steps per CFD step, 12 radial
@@ -87,16 +81,7 @@ QUANTITIES = ["cv", "circ_paper", "circ_exact", "drop", "inner_radius", "profile
 
 def bed(seed):
     """The spun-up 10 G bed of this seed (cases/rfb-dem, made when missing)."""
-    folder = BEDS[seed]
-    restart = os.path.join(folder, "bed_spunup.restart")
-    if not os.path.exists(restart):
-        print(f"work_precision: spinning up the bed of seed {seed} ({folder})", flush=True)
-        command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0", "--G", "10",
-                   "--run-dir", folder] + ([] if seed == 1 else ["--seed", str(seed)])
-        r = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-        if r.returncode != 0 or not os.path.exists(restart):
-            sys.exit(f"work_precision.py: the spin-up of seed {seed} failed (exit {r.returncode})")
-    return restart
+    return runs.spun_up_bed(seed)
 
 
 def run(name, options, seed, end, base):
@@ -136,7 +121,7 @@ def quantities(folder):
     coating = res.coating  # time: the run's; the coating time starts at the manifest's coating_start
     t = np.asarray(coating["time"], float) - float(res.manifest["coating_start"])
     cv = np.asarray(coating["cv"], float)
-    exact, paper = pr.circulation_times(folder)
+    exact, paper = runs.circulation_times(folder)
     drop = res.pressure_drop
     td, dp = np.asarray(drop["time"], float), np.asarray(drop["dp"], float)
     height = res.bed_height
@@ -303,7 +288,7 @@ def main():
         if ok:
             plot(k, ok, floor, paper_cost, out)
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-               "commit": pr.git_commit(), "date": datetime.date.today().isoformat(), "end_s": end,
+               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "end_s": end,
                "reference": {"options": " ".join(REFERENCE), "seeds": seeds, "cpu_s": ref_costs,
                              "values": {k: ref[k] for k in ("circ_paper", "circ_exact", "drop", "inner_radius")},
                              "cv_at_end": float(ref["cv"][-1])},

@@ -68,3 +68,42 @@ def read_coupled_case(run):
     if missing:
         sys.exit(f"{run}/constant/couplingProperties: no {', '.join(missing)}")
     return numbers
+
+
+def git_commit():
+    """The repository's short HEAD ('unknown' outside a git checkout): what a result was made with."""
+    import subprocess
+    try:
+        r = subprocess.run(["git", "-C", REPOSITORY, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+        return r.stdout.strip() or "unknown"
+    except OSError:
+        return "unknown"
+
+
+def spun_up_bed(seed=1):
+    """The reduced slice's bed spun up at 10 G in the rotating frame (the one cases/rfb-reduced starts
+    from; another seed of its initial velocities for seed > 1), made by cases/rfb-dem when missing.
+    Returns its restart file; exits with a message when the spin-up fails."""
+    import subprocess
+    folder = os.path.join(REPOSITORY, "cases", "rfb-dem", "run", "reduced-rotating" + (f"-seed{seed}" if seed != 1 else ""))
+    restart = os.path.join(folder, "bed_spunup.restart")
+    if not os.path.exists(restart):
+        print(f"no spun-up bed at {restart}: running cases/rfb-dem (spin-up only, 10 G, seed {seed})", flush=True)
+        command = [os.path.join(REPOSITORY, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0", "--G", "10",
+                   "--run-dir", folder] + ([] if seed == 1 else ["--seed", str(seed)])
+        r = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        if r.returncode != 0 or not os.path.exists(restart):
+            sys.exit(f"the spin-up of {folder} failed (exit {r.returncode}): see its log.liggghts")
+    return restart
+
+
+def circulation_times(run):
+    """(exact, paper's) circulation time of a coupled run: the fix's mean over every particle and
+    step (the last meanCirculationTime of postProcessing/coating.csv) and the paper's estimator on
+    the tracked particles (rfbcoating.circulation.summary, its dict)."""
+    from . import circulation
+    coating = read_table(os.path.join(run, "postProcessing", "coating.csv"), ("time", "meanCirculationTime"))
+    numbers = read_coupled_case(run)
+    times, cms, _ = circulation.read_tracked(os.path.join(run, "VTK-particles", "tracked.txt"), numbers["demTimeStep"])
+    period = 2 * 3.141592653589793 / numbers["vesselOmega"] if numbers["vesselOmega"] else None
+    return float(coating["meanCirculationTime"][-1]), circulation.summary(times, cms, period=period)

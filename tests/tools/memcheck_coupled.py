@@ -23,8 +23,9 @@ import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "validation"))
-import stability_map as sm  # noqa: E402  (the bed, the build's bin/)
+from rfbcoating import params, runs
+
+DRIVER = os.path.join(ROOT, "cases", "rfb-reduced", "Allrun")
 
 
 def ours(obj, build):
@@ -82,14 +83,14 @@ def main():
     if not shutil.which("valgrind"):
         print("skipped: valgrind is not installed")
         sys.exit(77)
-    binary = os.path.join(sm.bin_dir(), "cfdDemFoam")
-    build = os.path.dirname(os.path.realpath(sm.bin_dir()))
+    binary = os.path.join(runs.build_bin(), "cfdDemFoam")
+    build = os.path.dirname(os.path.realpath(runs.build_bin()))
     work = tempfile.mkdtemp(prefix="rfb-memcheck-")
     case, bed = os.path.join(work, "case"), os.path.join(work, "bed")
     r = subprocess.run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", "0.1", "--coat", "0", "--run-dir", bed],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, stdin=subprocess.DEVNULL)
     if r.returncode == 0:
-        r = subprocess.run([sm.DRIVER, "--umf", "annulus", "--end", "0.0045", "--coat-start", "0", "--restart",
+        r = subprocess.run([DRIVER, "--umf", "annulus", "--end", "0.0045", "--coat-start", "0", "--restart",
                             os.path.join(bed, "bed_spunup.restart"), "--run-dir", case],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, stdin=subprocess.DEVNULL)
     if r.returncode != 0:
@@ -100,7 +101,7 @@ def main():
             shutil.rmtree(os.path.join(case, entry))
     shutil.rmtree(os.path.join(case, "checkpoints"), ignore_errors=True)
     control = os.path.join(case, "system", "controlDict")
-    end = a.steps * 10 * sm.PAPER["dt"]
+    end = a.steps * 10 * params.read()["dt"]
     text = re.sub(r"\nendTime\s+[^;]+;", f"\nendTime         {end!r};", open(control).read())
     open(control, "w").write(re.sub(r"\nwriteInterval\s+[^;]+;", f"\nwriteInterval   {end!r};", text))
     report = os.path.join(case, "memcheck.xml")
