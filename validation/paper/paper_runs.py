@@ -19,7 +19,7 @@ import sys
 
 import numpy as np
 
-from rfbcoating import checkpoint, circulation
+from rfbcoating import checkpoint, runs
 from rfbcoating.liggghts import read_dump
 from rfbcoating.openfoam import coupling_value, read_field
 
@@ -137,11 +137,8 @@ def period(folder):
 
 
 def circulation_times(folder):
-    """(exact per-step mean, paper's estimator summary) of a run."""
-    data, _ = coating(folder)
-    times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"),
-                                             case_value(folder, "demTimeStep"))
-    return float(data["meanCirculationTime"][-1]), circulation.summary(times, cms, period=period(folder))
+    """(exact per-step mean, paper's estimator summary) of a run (rfbcoating.runs)."""
+    return runs.circulation_times(folder)
 
 
 def coating_snapshots(folder):
