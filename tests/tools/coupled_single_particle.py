@@ -36,7 +36,7 @@ import shutil
 import sys
 
 from rfbcoating import mpi
-from rfbcoating.openfoam import read_field
+from rfbcoating.openfoam import coupling_value, read_field
 from rfbcoating.testing import replace_in, run_logged as run, work_folder
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -221,6 +221,18 @@ def main():
             failures.append(f"gas-side sink off the forces LIGGGHTS received by {balance_error:.3g} (> 1e-10)")
         if lateral > 1e-12 * abs(force_dem[2]):
             failures.append(f"lateral force {lateral:.3g} N in a one-dimensional column")
+
+        # the gas Courant number of the progress line (GasCourantNumber.C) against its value in a
+        # one-dimensional column: cell c passes |phi| in and out, Co = 0.5 (U_in + U_out) A / V dt,
+        # with the face velocities between the cell centres' (interstitial U; inlet: u0)
+        steps = [l for l in log.splitlines() if l.startswith("progress:")]
+        reported = float(re.search(r"gas Courant number ([0-9.eE+-]+)", steps[-1]).group(1)) if steps else math.nan
+        cfd_dt = coupling_value(case, "demTimeStep") * coupling_value(case, "demStepsPerCfdStep")
+        faces = [u0] + [0.5 * (U[c][2] + U[c + 1][2]) for c in range(NCELLS - 1)] + [U[-1][2]]
+        expected_co = max(0.5 * (abs(faces[c]) + abs(faces[c + 1])) / CELL * cfd_dt for c in range(NCELLS))
+        print(f"gas Courant number: reported {reported:.6g}, column {expected_co:.6g}")
+        if u0 > 0 and not abs(reported - expected_co) <= 0.02 * expected_co:
+            failures.append(f"gas Courant number {reported:.6g} off the column's {expected_co:.6g} by more than 2 %")
 
         # steady column: what the gas lost in pressure is what the particles got
         rows = [l.split() for l in open(os.path.join(case, "postProcessing", "pressureDrop.dat"))
