@@ -21,6 +21,17 @@ public:
 
     bool contains(const Vector3& point) const;
 
+    // A conservative test for "within `margin` of the cone" (the solid cone, apex to base):
+    // true for every point at most `margin` away from it, and for some a little farther
+    // (near the apex and the base rim), never false for a nearer one. fix spray/coating uses
+    // it to list the particles that can enter the zone before its next full pass.
+    bool withinDistance(const Vector3& point, double margin) const;
+
+    // The largest distance of a point of the cone from the line through `origin` along
+    // `unitAxis`: turning the cone by an angle a about that line moves none of its points by
+    // more than a times this.
+    double reachFromAxis(const Vector3& origin, const Vector3& unitAxis) const;
+
     // The same lab-fixed cone seen from a rotating frame that has turned by `angle`.
     SprayCone inFrame(const RotatingFrame& frame, double angle) const;
 
@@ -29,7 +40,7 @@ public:
 
 private:
     Vector3 apex_, axis_;
-    double height_, halfAngle_, tanHalfAngle_;
+    double height_, halfAngle_, tanHalfAngle_, cosHalfAngle_, sinHalfAngle_;
 };
 
 }  // namespace rfb

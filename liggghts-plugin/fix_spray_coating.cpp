@@ -27,6 +27,8 @@
 #include "fix_property_atom.h"
 #include "fix_rotating_frame.h"
 #include "modify.h"
+#include "neighbor.h"
+#include "output.h"
 #include "per_atom_store.h"
 #include "SeriesFile.h"
 #include "update.h"
@@ -88,7 +90,10 @@ FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
       cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
       model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
-      statisticsStep_(-1), start_(0.0), startAnnounced_(false)
+      statisticsStep_(-1), start_(0.0), startAnnounced_(false),
+      skipRequested_(true), skipActive_(false), candidatesValid_(false), candidatesBuild_(-1),
+      candidatesNlocal_(-1), candidatesAngle_(0.0), coneReach_(0.0), coneBudget_(0.0), margin_(0.0),
+      reduceEvery_(32), pendingSteps_(0), seconds_(0.0), stepsCounted_(0), fullPasses_(0), tested_(0)
 {
   clock_ = update->get_cur_time();
   if (!atom->radius_flag)
@@ -150,7 +155,7 @@ void FixSprayCoating::parse(int narg, char **arg)
     error->all(FLERR, (std::string("Illegal fix spray/coating command: expected 'cone' first (usage: "
                                    "fix ID group spray/coating ") + usageCone +
                        " [frame FRAME-ID] [model residence | model flux RATE | model shadow RATE NRAYS]"
-                       " [start T] [clock T0] [file FILE every N])").c_str());
+                       " [start T] [clock T0] [file FILE every N] [skip yes|no] [reduce N])").c_str());
   parser.keyword();
   const ConeInput cone = parseCone(parser);
   try {
@@ -194,8 +199,15 @@ void FixSprayCoating::parse(int narg, char **arg)
       if (strcmp(every, "every") != 0)
         parser.fail(key, std::string("expects 'every N' after the file name, got '") + every + "'");
       fileEvery_ = static_cast<int>(parser.integer("every", "file FILE every N", 1));
+    } else if (strcmp(key, "skip") == 0) {
+      const std::string value = parser.word(key, "skip yes|no");
+      if (value != "yes" && value != "no") parser.fail(key, "expects yes or no, got '" + value + "'");
+      skipRequested_ = value == "yes";
+    } else if (strcmp(key, "reduce") == 0) {
+      reduceEvery_ = static_cast<int>(parser.integer(key, "reduce N (steps per global area sum of the flux model)", 1));
+      if (reduceEvery_ > kMaxReduceEvery) parser.fail(key, "N must be <= 64");
     } else {
-      parser.fail(key, "is unknown (known after the cone: frame model start clock file)");
+      parser.fail(key, "is unknown (known after the cone: frame model start clock file skip reduce)");
     }
   }
   if (model_ == SHADOW) shadow_.reset(new rfb::SprayShadow(cone_, rays_));
@@ -208,7 +220,11 @@ void FixSprayCoating::post_create()
   property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, -1.0, 0.0}, true, style);
 }
 
-int FixSprayCoating::setmask() { return END_OF_STEP; }
+int FixSprayCoating::setmask()
+{
+  // pre_exchange: pending flux deposits are settled before particles change ranks or places
+  return END_OF_STEP | (model_ == FLUX ? PRE_EXCHANGE : 0);
+}
 
 void FixSprayCoating::init()
 {
@@ -228,6 +244,26 @@ void FixSprayCoating::init()
                          "' is " + modify->fix[index]->style + ", not rotating/frame").c_str());
     frame_ = static_cast<FixRotatingFrame *>(modify->fix[index]);
   }
+
+  // The skip relies on LIGGGHTS' displacement check: with neigh_modify every 1 delay 0 check yes
+  // (the cases' settings) no particle is more than half the skin from where it was at the last
+  // build. Other settings give no such bound, and every step is a full pass.
+  skipActive_ = skipRequested_ && neighbor->every == 1 && neighbor->delay == 0 && neighbor->dist_check;
+  if (skipRequested_ && !skipActive_ && comm->me == 0) {
+    const char *why = "fix spray/coating: skip off: neigh_modify is not 'every 1 delay 0 check yes', "
+                      "so every step tests every particle\n";
+    if (screen) fputs(why, screen);
+    if (logfile) fputs(why, logfile);
+  }
+  coneReach_ = frame_ ? cone_.reachFromAxis(frame_->frame().origin(), frame_->frame().axis()) : 0.0;
+  // The cone may turn this far (m) before a full pass: two diameters of the largest particle (a
+  // trade: fewer full passes against more candidates; any value is exact).
+  double rmax = 0.0, rmaxAll = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) rmax = std::max(rmax, atom->radius[i]);
+  MPI_Allreduce(&rmax, &rmaxAll, 1, MPI_DOUBLE, MPI_MAX, world);
+  coneBudget_ = rmaxAll > 0.0 ? 4.0 * rmaxAll : neighbor->skin;
+  margin_ = neighbor->skin + coneBudget_;
+  candidatesValid_ = false;
 }
 
 double **FixSprayCoating::coatingArray()
@@ -240,6 +276,9 @@ void FixSprayCoating::setup(int)
 {
   coatingArray();
   statisticsStep_ = -1;
+  // The candidates stay valid into a run with 'pre no' (the coupled cases run 10 steps at a
+  // time): every change of the particles between runs that matters comes with a neighbour-list
+  // build (pre yes, or the displacement check of the next step) or a new particle count.
 }
 
 // Our own clock: LIGGGHTS 3.8 does not keep the simulation time in restart files, and the
@@ -253,15 +292,51 @@ rfb::SprayCone FixSprayCoating::currentCone() const
 
 void FixSprayCoating::end_of_step()
 {
+  const double begin = MPI_Wtime();
   clock_ += update->dt;
   updateZone();
   statisticsStep_ = -1;
+  // Output (thermo, dump, restart) reads C_m at this step: no deposit may be pending then.
+  if (pendingSteps_ == reduceEvery_ || update->ntimestep == output->next) flushFlux();
   if (fileEvery_ > 0 && update->ntimestep % fileEvery_ == 0) writeRow();
+  seconds_ += MPI_Wtime() - begin;
+}
+
+void FixSprayCoating::pre_exchange() { flushFlux(); }
+
+void FixSprayCoating::post_run() { flushFlux(); }
+
+bool FixSprayCoating::needFullPass() const
+{
+  if (!skipActive_ || !candidatesValid_) return true;
+  if (neighbor->ncalls != candidatesBuild_ || atom->nlocal != candidatesNlocal_) return true;
+  // Turning by a moves no point of the cone by more than a times its reach from the axis.
+  return frame_ && std::fabs(frame_->angle() - candidatesAngle_) * coneReach_ > coneBudget_;
+}
+
+// One particle's end-of-step bookkeeping; returns whether it is in the zone.
+bool FixSprayCoating::visit(int i, const rfb::SprayCone &cone, double t, double dt)
+{
+  double *row = array_atom[i];
+  const double *xi = atom->x[i];
+  const bool inside = cone.contains({xi[0], xi[1], xi[2]});
+  const bool wasInside = row[IN_ZONE] != 0.0;
+  if (inside && !wasInside) {
+    row[PASSES] += 1.0;
+    tallyLocal_.entry(row[LAST_EXIT], t);
+  } else if (!inside && wasInside) {
+    row[LAST_EXIT] = t;
+  }
+  if (inside != wasInside) row[IN_ZONE] = inside ? 1.0 : 0.0;
+  if (!inside) return false;
+  row[TIME_IN_ZONE] += dt;
+  if (model_ == RESIDENCE) row[COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
+  return true;
 }
 
 void FixSprayCoating::updateZone()
 {
-  double **state = coatingArray();
+  coatingArray();
   double **x = atom->x;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -274,45 +349,77 @@ void FixSprayCoating::updateZone()
       if (logfile) fprintf(logfile, "fix spray/coating: spray on at t = %.9g s (step " BIGINT_FORMAT ")\n", t, update->ntimestep);
     }
   }
+  stepsCounted_++;
   const rfb::SprayCone cone = currentCone();
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const bool inside = cone.contains({x[i][0], x[i][1], x[i][2]});
-    const bool wasInside = state[i][IN_ZONE] != 0.0;
-    if (inside && !wasInside) {
-      state[i][PASSES] += 1.0;
-      tallyLocal_.entry(state[i][LAST_EXIT], t);
-    } else if (!inside && wasInside) {
-      state[i][LAST_EXIT] = t;
+  std::vector<int> &inZone = inZoneScratch_;
+  inZone.clear();
+  if (needFullPass()) {
+    // Every particle, and the list of those that can reach the cone before the next full pass.
+    candidates_.clear();
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      if (visit(i, cone, t, dt)) inZone.push_back(i);
+      if (skipActive_ && cone.withinDistance({x[i][0], x[i][1], x[i][2]}, margin_)) candidates_.push_back(i);
     }
-    state[i][IN_ZONE] = inside ? 1.0 : 0.0;
-    if (!inside) continue;
-    state[i][TIME_IN_ZONE] += dt;
-    if (model_ == RESIDENCE) state[i][COATING] += 1.0;  // paper eq. 19: C_m in DEM steps
+    candidatesValid_ = skipActive_;
+    candidatesBuild_ = neighbor->ncalls;
+    candidatesNlocal_ = nlocal;
+    candidatesAngle_ = frame_ ? frame_->angle() : 0.0;
+    fullPasses_++;
+    tested_ += nlocal;
+  } else {
+    // A particle off the list is farther than the skin plus the budget from the cone of the
+    // last full pass: it has moved less than the skin and the cone less than the budget since,
+    // so it is outside now, as it was then (its IN_ZONE is 0 and stays so).
+    for (int i : candidates_)
+      if (visit(i, cone, t, dt)) inZone.push_back(i);
+    tested_ += static_cast<bigint>(candidates_.size());
   }
-  if (model_ == FLUX) depositFlux();
+  if (model_ == FLUX) depositFlux(inZone);
   else if (model_ == SHADOW) depositShadow(cone);
 }
 
-void FixSprayCoating::depositFlux()
+void FixSprayCoating::depositFlux(const std::vector<int> &inZone)
 {
-  double **state = array_atom;
+  // This step's area on this rank, and a bit per particle in the zone; the masses are added at
+  // the next flushFlux, once the areas of all ranks are known.
   const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const double mass = sprayRate_ * update->dt;
-  double areaLocal = 0.0, area = 0.0;
-  for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & groupbit) && state[i][IN_ZONE] != 0.0) areaLocal += M_PI * radius[i] * radius[i];
-  MPI_Allreduce(&areaLocal, &area, 1, MPI_DOUBLE, MPI_SUM, world);
-  sprayedMass_ += mass;
-  if (area == 0.0) {
-    oversprayMass_ += mass;
-    return;
+  if (static_cast<int>(pendingBits_.size()) < atom->nmax) pendingBits_.resize(atom->nmax, 0ULL);
+  const int k = pendingSteps_;
+  double areaLocal = 0.0;
+  for (int i : inZone) {
+    areaLocal += M_PI * radius[i] * radius[i];
+    if (pendingBits_[i] == 0ULL) pendingTouched_.push_back(i);
+    pendingBits_[i] |= 1ULL << k;
   }
-  for (int i = 0; i < nlocal; i++)
-    if ((mask[i] & groupbit) && state[i][IN_ZONE] != 0.0)
-      state[i][COATING] += mass * (M_PI * radius[i] * radius[i]) / area;
+  pendingArea_[k] = areaLocal;
+  pendingMass_[k] = sprayRate_ * update->dt;
+  pendingSteps_++;
+}
+
+void FixSprayCoating::flushFlux()
+{
+  // Collective: every rank has the same number of pending steps (one per step since the last).
+  if (pendingSteps_ == 0) return;
+  const int n = pendingSteps_;
+  double area[kMaxReduceEvery];
+  MPI_Allreduce(pendingArea_, area, n, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < n; k++) {
+    sprayedMass_ += pendingMass_[k];
+    if (area[k] == 0.0) oversprayMass_ += pendingMass_[k];
+  }
+  double **state = coatingArray();
+  const double *radius = atom->radius;
+  for (int i : pendingTouched_) {
+    // step order, each step's share as a per-step deposit computes it: the same sums to the bit
+    for (int k = 0; k < n; k++)
+      if (pendingBits_[i] & (1ULL << k))
+        state[i][COATING] += pendingMass_[k] * (M_PI * radius[i] * radius[i]) / area[k];
+    pendingBits_[i] = 0ULL;
+  }
+  pendingTouched_.clear();
+  pendingSteps_ = 0;
+  statisticsStep_ = -1;
 }
 
 void FixSprayCoating::depositShadow(const rfb::SprayCone &cone)
@@ -359,6 +466,7 @@ void FixSprayCoating::depositShadow(const rfb::SprayCone &cone)
 
 void FixSprayCoating::computeStatistics()
 {
+  flushFlux();  // collective, as the rest of this function
   if (statisticsStep_ == update->ntimestep) return;
   double **state = coatingArray();
   const int *mask = atom->mask;
@@ -403,6 +511,13 @@ void FixSprayCoating::computeStatistics()
   statistics_[DEPOSITED] = sumsAll[3];
   statistics_[SPRAYED] = sprayedMass_;
   statistics_[OVERSPRAY] = oversprayMass_;
+  // the cost: the slowest rank's seconds; tests per step summed over the ranks
+  double cost[2] = {seconds_, static_cast<double>(tested_)}, costAll[2];
+  MPI_Allreduce(&cost[0], &costAll[0], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&cost[1], &costAll[1], 1, MPI_DOUBLE, MPI_SUM, world);
+  statistics_[SECONDS] = costAll[0];
+  statistics_[FULL_PASSES] = stepsCounted_ > 0 ? static_cast<double>(fullPasses_) / stepsCounted_ : 0.0;
+  statistics_[TESTED_PER_STEP] = stepsCounted_ > 0 ? costAll[1] / stepsCounted_ : 0.0;
   statisticsStep_ = update->ntimestep;
 }
 
@@ -425,6 +540,7 @@ void FixSprayCoating::writeRow()
 
 void FixSprayCoating::write_restart(FILE *fp)
 {
+  flushFlux();
   double local[3] = {tallyLocal_.intervals, tallyLocal_.totalTime, tallyLocal_.entries};
   double sums[3];
   MPI_Allreduce(local, sums, 3, MPI_DOUBLE, MPI_SUM, world);

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fix.h"
 #include "CoatingStatistics.h"
@@ -27,6 +28,8 @@ class FixSprayCoating : public Fix {
   void init();
   void setup(int);
   void end_of_step();
+  void pre_exchange();
+  void post_run();
   double compute_vector(int);
   void write_restart(FILE *);
   void restart(char *);
@@ -35,7 +38,11 @@ class FixSprayCoating : public Fix {
   enum Column { COATING = 0, PASSES, TIME_IN_ZONE, LAST_EXIT, IN_ZONE, NCOLUMNS };
   enum Model { RESIDENCE, FLUX, SHADOW };
   enum Output { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED,
-                SPRAYED, OVERSPRAY, NOUTPUT };
+                SPRAYED, OVERSPRAY, SECONDS, FULL_PASSES, TESTED_PER_STEP, NOUTPUT };
+  // The first NSTATISTICS entries are the physics, written to the CSV; the rest are the fix's
+  // own cost (the skip's measured saving).
+  static constexpr int NSTATISTICS = SECONDS;
+  static constexpr int kMaxReduceEvery = 64;  // steps pending in the flux model: bits of a mask
 
  private:
   void parse(int narg, char **arg);
@@ -43,7 +50,10 @@ class FixSprayCoating : public Fix {
   rfb::SprayCone currentCone() const;
   double now() const;
   void updateZone();
-  void depositFlux();
+  bool visit(int i, const rfb::SprayCone &cone, double t, double dt);
+  bool needFullPass() const;
+  void depositFlux(const std::vector<int> &inZone);
+  void flushFlux();
   void depositShadow(const rfb::SprayCone &cone);
   void computeStatistics();
   void writeRow();
@@ -75,6 +85,36 @@ class FixSprayCoating : public Fix {
   double start_;              // s on clock_: the spray is off before (keyword start)
   bool startAnnounced_;
   double statistics_[NOUTPUT];
+
+  // Skip (keyword skip): between full passes only the particles that can reach the cone are
+  // tested, those within skin + coneBudget_ of it at the last full pass. A full pass comes at
+  // every neighbour-list build (no particle has moved more than the skin since), and when the
+  // cone has turned by more than coneBudget_ at its farthest point.
+  bool skipRequested_;        // keyword skip (default yes)
+  bool skipActive_;           // and the neighbour settings make it safe (init)
+  std::vector<int> candidates_;
+  bool candidatesValid_;
+  bigint candidatesBuild_;    // neighbor->ncalls at the last full pass
+  int candidatesNlocal_;
+  double candidatesAngle_;    // frame angle at the last full pass
+  double coneReach_;          // SprayCone::reachFromAxis of the frame axis (m)
+  double coneBudget_;         // m
+  double margin_;             // skin + coneBudget_ (m)
+
+  // The flux model's global area sum (keyword reduce): the areas of up to reduceEvery_ steps are
+  // summed over the ranks in one MPI_Allreduce; each particle keeps a bit per pending step it
+  // spent in the zone, and the masses are added in step order, as a per-step sum would.
+  int reduceEvery_;
+  int pendingSteps_;
+  double pendingArea_[kMaxReduceEvery];
+  double pendingMass_[kMaxReduceEvery];
+  std::vector<unsigned long long> pendingBits_;  // per local particle
+  std::vector<int> pendingTouched_;
+  std::vector<int> inZoneScratch_;
+
+  // The fix's own cost (global vector 11-13).
+  double seconds_;
+  bigint stepsCounted_, fullPasses_, tested_;  // steps with the spray on, full passes, visits
 };
 
 }  // namespace LAMMPS_NS

@@ -8,6 +8,18 @@ Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s 
   lab-surface    the same with surface_ang_vel on the cylinder (cheaper, not equivalent)
   rotating       liggghts-rfb, rotating frame: primitive walls at rest, fix rotating/frame
   rotating+residence, +flux, +shadow   the same plus fix spray/coating with each model
+  rotating+residence-noskip, +flux-noskip   the same with `skip no reduce 1`: every particle
+                 tested every step, the flux model's area summed over the ranks every step (the
+                 fix before issue 10's skip)
+  rest-frame     the vessel at rest: fix rotating/frame omega 0 0 0 with its gravity keyword (the
+                 fix then hooks only gravity into the step; issue 10 asks to measure that an
+                 omega of 0 costs nothing)
+  rest-gravity   the same bed and walls with fix gravity instead of fix rotating/frame
+The two rest configurations are compared by LIGGGHTS' "Other" time (fixes, integration: the
+part a fix can cost), reported for every configuration.
+For the spray configurations the fix's own time (its global vector entry 11: the slowest rank's
+seconds in the fix) is reported as a share of the loop time of the same run, with the fraction
+of steps that were full passes and the particles tested per step (entries 12, 13).
 Each runs --steps steps on 1 and 2 ranks; the configurations are interleaved and repeated
 (--repeats) so that the machine's drift hits all alike; the median loop time is reported, as
 microseconds per particle-step (wall time / (steps x particles)) and as ratios.
@@ -63,7 +75,12 @@ SPRAY = {
 
 def script(config, restart, meshes):
     text = HEADER.format(restart=restart, common=COMMON, case=CASE, meshes=meshes)
-    if config.startswith("lab"):
+    if config.startswith("rest"):
+        frame = open(os.path.join(CASE, "DEM", "frame_rotating.in")).read()
+        if config == "rest-gravity":
+            frame = re.sub(r"^fix frame .*$", "fix gravi all gravity ${g0} vector 0 0 -1", frame, flags=re.M)
+        text += "variable omega equal 0\n" + frame
+    elif config.startswith("lab"):
         text += TO_LAB
         text += f"variable labWalls string {'surface' if config == 'lab-surface' else 'move'}\n"
         text += f"include {CASE}/DEM/frame_lab.in\n"
@@ -71,8 +88,11 @@ def script(config, restart, meshes):
         text += f"include {CASE}/DEM/frame_rotating.in\n"
         model = config.split("+")[1] if "+" in config else None
         if model:
+            noskip = model.endswith("-noskip")
+            model = model.replace("-noskip", "")
             text += ("fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.048 halfangle 30 "
-                     f"frame frame {SPRAY[model]}\n")
+                     f"frame frame {SPRAY[model]}{' skip no reduce 1' if noskip else ''}\n")
+            text += "thermo_style custom step atoms f_spray[11] f_spray[12] f_spray[13]\n"
     text += "thermo 1000\nrun {steps}\n"
     return text
 
@@ -93,7 +113,13 @@ def measure(binary, text, steps, np, work):
         sys.exit(f"no loop time in the log of {binary}")
     seconds, _, nsteps, atoms = m[-1]
     builds = re.findall(r"Neighbor list builds = (\d+)", log)
-    return float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1
+    # the fix's cost: the last thermo row before the loop time (step atoms seconds full tested)
+    fix = None
+    rows = re.findall(r"^\s*(\d+)\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", log.split("Loop time")[-2], re.M)
+    if "f_spray[11]" in text and rows:
+        fix = tuple(float(v) for v in rows[-1][2:])
+    other = re.findall(r"Other time \(%\) = (\S+)", log)
+    return float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1, fix, float(other[-1])
 
 
 def main():
@@ -102,15 +128,19 @@ def main():
     p.add_argument("--steps", type=int, default=2000)
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--np", default="1,2")
-    p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow")
+    p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow,"
+                                        "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity")
     p.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "dem_benchmark.md"))
     a = p.parse_args()
+    a.restart = os.path.abspath(a.restart)  # LIGGGHTS runs in a temporary folder
     if not os.path.isfile(a.restart):
         sys.exit(f"{a.restart} not found: run cases/rfb-dem/Allrun --full --coat 0 first")
     ours = os.path.join(build_bin(), "liggghts-rfb")
     configs = a.configs.split(",")
     ranks = [int(n) for n in a.np.split(",")]
     times = {(c, n): [] for c in configs for n in ranks}
+    shares = {(c, n): [] for c in configs for n in ranks}
+    others = {(c, n): [] for c in configs for n in ranks}
     info = {}
     with tempfile.TemporaryDirectory() as work:
         meshes = os.path.join(work, "meshes")
@@ -120,24 +150,35 @@ def main():
             for n in ranks:
                 for c in configs:
                     binary = "/usr/bin/liggghts" if c.startswith("lab") else ours
-                    seconds, steps, atoms, builds = measure(binary, script(c, a.restart, meshes), a.steps, n, work)
+                    seconds, steps, atoms, builds, fix, other = measure(binary, script(c, a.restart, meshes), a.steps,
+                                                                         n, work)
                     times[(c, n)].append(seconds)
-                    info[(c, n)] = (steps, atoms, builds)
-                    print(f"repeat {repeat + 1}: {c:22s} np {n}: {seconds:8.2f} s, {builds} neighbour builds", flush=True)
+                    others[(c, n)].append(other)
+                    info[(c, n)] = (steps, atoms, builds, fix)
+                    if fix:
+                        shares[(c, n)].append(100 * fix[0] / seconds)
+                    own = (f", fix {fix[0]:.3f} s ({100 * fix[0] / seconds:.1f} % of the loop), full passes "
+                           f"{100 * fix[1]:.1f} %, {fix[2]:.0f} tested per step" if fix else "")
+                    print(f"repeat {repeat + 1}: {c:26s} np {n}: {seconds:8.2f} s, {builds} neighbour builds{own}",
+                          flush=True)
     lines = [f"DEM cost on the spun-up bed ({info[(configs[0], ranks[0])][1]} particles, 10 G), "
              f"{a.steps} steps, median of {a.repeats}; us per particle-step = wall / (steps x particles)", "",
-             "| configuration | ranks | wall s | us/particle-step | vs lab-stock | vs rotating | neighbour builds |",
-             "|---|---|---|---|---|---|---|"]
+             "| configuration | ranks | wall s | us/particle-step | vs lab-stock | vs rotating | neighbour builds "
+             "| Other s (median) | fix spray/coating, % of the loop (median) | full passes | tested per step |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for n in ranks:
         base_lab = statistics.median(times[("lab-stock", n)]) if ("lab-stock", n) in times else None
         base_rot = statistics.median(times[("rotating", n)]) if ("rotating", n) in times else None
         for c in configs:
             t = statistics.median(times[(c, n)])
-            steps, atoms, builds = info[(c, n)]
+            steps, atoms, builds, fix = info[(c, n)]
             us = 1e6 * t / (steps * atoms)
             vs_lab = f"{base_lab / t:.2f}x faster" if base_lab and c != "lab-stock" else "-"
             vs_rot = f"{100 * (t / base_rot - 1):+.1f} %" if base_rot and c.startswith("rotating+") else "-"
-            lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} |")
+            own = (f"{statistics.median(shares[(c, n)]):.2f} | {100 * fix[1]:.1f} % | {fix[2]:.0f}" if fix
+                   else "- | - | -")
+            lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} | "
+                         f"{statistics.median(others[(c, n)]):.3f} | {own} |")
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     open(a.out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -93,14 +93,19 @@ public:
     label particleCount() const { return globalParticles_; }
 
 private:
+    // the mesh as a structured grid (CfdDemCouplingGrid.C)
     void buildGrid(const dictionary& gridDict);
     void buildSmoother(const dictionary& gridDict, scalar length);
+    // the particle sources and the checks on the particles (CfdDemCouplingParticles.C)
+    void startLiggghts(const dictionary& dict);  // liggghtsCoeffs: variables, files, the host
     void readFrozen(const fileName& file);
     void readFrozenRestart(const fileName& restart, const fileName& caseDir);
-    std::vector<rfb::ExchangeParticle> exchangeParticles() const;
-    void locateAndRoute(const volVectorField& U);
     void checkParticlesFinite() const;
     void checkParticlesKept();  // stops when LIGGGHTS lost particles (deleted outside the box)
+    // particles to cells and back (CfdDemCouplingExchange.C)
+    std::vector<rfb::ExchangeParticle> exchangeParticles() const;
+    void locateAndRoute(const volVectorField& U);
+    void updateVoidage(volScalarField& voidage);  // from the routed volumes; sets volumeError_
 
     const fvMesh& mesh_;
     scalar rho_;
