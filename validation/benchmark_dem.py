@@ -24,11 +24,16 @@ Each runs --steps steps on 1 and 2 ranks; the configurations are interleaved and
 (--repeats) so that the machine's drift hits all alike; the median loop time is reported, as
 microseconds per particle-step (wall time / (steps x particles)) and as ratios.
 Writes a Markdown table to --out (default build/benchmarks/dem_benchmark.md) and prints it.
+With --perf CONFIG the script profiles that configuration instead, once per rank count, with
+Linux perf (perf record -F 999 over the whole run, all ranks): the share of the samples per
+function, grouped (the pair kernel, the tangential-history and normal contact models, walls,
+integrators, our fixes, MPI), written to --out (default build/benchmarks/dem_profile.md).
 A benchmark, a study: it asserts nothing (exit 0 whatever the timings; non-zero only when a run
 fails)."""
 import argparse
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -97,13 +102,15 @@ def script(config, restart, meshes):
     return text
 
 
-def measure(binary, text, steps, np, work):
+def measure(binary, text, steps, np, work, perf_data=None):
     path = os.path.join(work, "in.bench")
     with open(path, "w") as f:
         f.write(text.replace("{steps}", str(steps)))
     cmd = [binary, "-in", path, "-log", os.path.join(work, "log"), "-screen", os.path.join(work, "screen")]
     if np > 1:
         cmd = ["mpirun", "--allow-run-as-root", "-np", str(np)] + (["--oversubscribe"] if np > 2 else []) + cmd
+    if perf_data:
+        cmd = ["perf", "record", "-F", "999", "-q", "-o", perf_data, "--"] + cmd
     result = subprocess.run(cmd, cwd=work, capture_output=True, text=True, errors="replace", timeout=3600)
     log = open(os.path.join(work, "log"), errors="replace").read()
     if result.returncode != 0:
@@ -122,6 +129,75 @@ def measure(binary, text, steps, np, work):
     return float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1, fix, float(other[-1])
 
 
+# perf symbols -> groups of the profile (first match wins)
+GROUPS = [("pair kernel (stock Granular<...>::compute_force, the neighbour loop)", r"PairStyles::Granular<.*compute_force"),
+          ("tangential model with history (TangentialModel<2>)", r"TangentialModel<"),
+          ("normal model hooke/stiffness (NormalModel<1>)", r"NormalModel<"),
+          ("walls (fix wall/gran, primitive)", r"Walls::Granular|FixWallGran"),
+          ("integrator (fix nve/sphere)", r"FixNVESphere"),
+          ("fix rotating/frame (ours)", r"FixRotatingFrame|rfb::FreeFlight|rfb::RotatingFrame"),
+          ("neighbour lists", r"Neighbor::|NPair|granular_bin"),
+          ("MPI (Open MPI)", r"^(opal_|ompi_|mca_|PMPI)|libopen-pal|libmpi|mca_btl|mca_coll|mca_pml"),
+          ("unresolved addresses in libliggghts", r"^0x"),
+          ("kernel", r"\[kernel"),
+          ("other", r".")]
+
+
+def perf_table(data):
+    """{symbol: percent} of a perf.data (perf report --no-children, dso and symbol). Unresolved
+    addresses are summed per library, Open MPI's and the kernel's symbols keep a prefix that the
+    groups match."""
+    r = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "dso,symbol", "--stdio"],
+                       capture_output=True, text=True, errors="replace")
+    rows = {}
+    for line in r.stdout.splitlines():
+        m = re.match(r"^\s+([\d.]+)%\s+(\S+)\s+\[[.k]\]\s+(.*)$", line)
+        if not m:
+            continue
+        share, dso = float(m.group(1)), m.group(2)
+        # perf pads the symbol column and may add columns after it ("-  -"): the symbol ends at
+        # the first run of two spaces
+        symbol = re.split(r"\s{2,}", m.group(3).strip())[0]
+        if symbol.startswith("0x"):
+            key = "0x (" + dso + ")"
+        elif dso.startswith(("libmpi", "mca_", "libopen")):
+            key = "mca_ " + dso
+        elif "kernel" in dso:
+            key = "[kernel] " + symbol
+        else:
+            key = symbol
+        rows[key] = rows.get(key, 0.0) + share
+    return rows
+
+
+def profile(a, config, ranks, ours):
+    lines = [f"DEM profile of `{config}` on the spun-up bed, {a.steps} steps, Linux perf (perf record -F 999, "
+             "perf report --no-children): share of all samples", ""]
+    with tempfile.TemporaryDirectory() as work:
+        meshes = os.path.join(work, "meshes")
+        subprocess.run([PYTHON, os.path.join(CASE, "make_meshes.py"), "--dir", meshes, "--depth", "0.051"],
+                       check=True, capture_output=True)
+        for n in ranks:
+            data = os.path.join(work, f"perf{n}.data")
+            binary = "/usr/bin/liggghts" if config.startswith("lab") else ours
+            seconds, steps, atoms, builds, _, _ = measure(binary, script(config, a.restart, meshes), a.steps, n, work, data)
+            rows = perf_table(data)
+            groups = {g: 0.0 for g, _ in GROUPS}
+            for symbol, share in rows.items():
+                for g, pattern in GROUPS:
+                    if re.search(pattern, symbol):
+                        groups[g] += share
+                        break
+            lines += [f"### {n} rank(s): loop {seconds:.2f} s under perf, {1e6 * seconds * n / (steps * atoms):.3f} us per "
+                      "particle-step x ranks", "", "| group | % of samples |", "|---|---|"]
+            lines += [f"| {g} | {v:.1f} |" for g, v in groups.items() if v >= 0.05]
+            lines += ["", "| function (top 12) | % |", "|---|---|"]
+            top = sorted(rows.items(), key=lambda kv: -kv[1])[:12]
+            lines += [f"| `{k.strip()[:110]}` | {v:.2f} |" for k, v in top] + [""]
+            print(f"profiled {config} on {n} rank(s)", flush=True)
+    return lines
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--restart", default=os.path.join(CASE, "run", "full-rotating", "bed_spunup.restart"))
@@ -130,14 +206,25 @@ def main():
     p.add_argument("--np", default="1,2")
     p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow,"
                                         "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity")
-    p.add_argument("--out", default=os.path.join(ROOT, "build", "benchmarks", "dem_benchmark.md"))
+    p.add_argument("--out", default=None, help="default build/benchmarks/dem_benchmark.md (dem_profile.md with --perf)")
+    p.add_argument("--perf", metavar="CONFIG", help="profile this configuration with Linux perf instead")
     a = p.parse_args()
+    if a.out is None:
+        a.out = os.path.join(ROOT, "build", "benchmarks", "dem_profile.md" if a.perf else "dem_benchmark.md")
     a.restart = os.path.abspath(a.restart)  # LIGGGHTS runs in a temporary folder
     if not os.path.isfile(a.restart):
         sys.exit(f"{a.restart} not found: run cases/rfb-dem/Allrun --full --coat 0 first")
     ours = os.path.join(build_bin(), "liggghts-rfb")
     configs = a.configs.split(",")
     ranks = [int(n) for n in a.np.split(",")]
+    if a.perf:
+        if not shutil.which("perf"):
+            sys.exit("benchmark_dem.py --perf: no 'perf' on PATH (Debian: apt install linux-perf)")
+        lines = profile(a, a.perf, ranks, ours)
+        os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+        open(a.out, "w").write("\n".join(lines) + "\n")
+        print("\n".join(lines))
+        return
     times = {(c, n): [] for c in configs for n in ranks}
     shares = {(c, n): [] for c in configs for n in ranks}
     others = {(c, n): [] for c in configs for n in ranks}
@@ -179,9 +266,33 @@ def main():
                    else "- | - | -")
             lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} | "
                          f"{statistics.median(others[(c, n)]):.3f} | {own} |")
-    os.makedirs(os.path.dirname(a.out), exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     open(a.out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
+    plot_shares(shares, configs, ranks, os.path.splitext(a.out)[0] + "_spray.png")
+
+
+def plot_shares(shares, configs, ranks, path):
+    """Bars: the fix spray/coating's share of the loop per configuration and rank count."""
+    spray = [c for c in configs if "+" in c and shares[(c, ranks[0])]]
+    if not spray:
+        return
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    width = 0.8 / len(ranks)
+    for k, n in enumerate(ranks):
+        values = [statistics.median(shares[(c, n)]) for c in spray]
+        ax.bar([i + k * width for i in range(len(spray))], values, width, label=f"{n} rank(s)")
+    ax.axhline(5.0, color="k", ls="--", lw=0.8, label="issue 10 target (5 %)")
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(spray))])
+    ax.set_xticklabels([c.replace("rotating+", "") for c in spray], rotation=20, fontsize=8)
+    ax.set_ylabel("fix spray/coating, % of the DEM loop")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    print(f"wrote {path}")
 
 
 if __name__ == "__main__":
