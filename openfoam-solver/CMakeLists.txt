@@ -122,6 +122,12 @@ add_test(NAME rfb_driver_presets_set_the_numerics_and_report_them
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/preset_run.py)
 set_tests_properties(rfb_driver_presets_set_the_numerics_and_report_them PROPERTIES LABELS integration TIMEOUT 900)
 
+# --coating flux|shadow of the RFB driver: the model in the case and the DEM log, the spray's mass
+# balance in coating.csv, C_m in kg in the results (tests/tools/coating_model_run.py).
+add_test(NAME rfb_driver_coating_models_keep_the_mass_balance
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coating_model_run.py)
+set_tests_properties(rfb_driver_coating_models_keep_the_mass_balance PROPERTIES LABELS integration TIMEOUT 900)
+
 # A short coupled run (reduced RFB, 5 CFD steps) clean under valgrind memcheck in our code; what it
 # reports inside Debian's libraries is listed (tests/tools/memcheck_coupled.py, docs/sanitizers.md).
 add_test(NAME cfdDemFoam_reduced_rfb_clean_under_memcheck

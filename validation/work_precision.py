@@ -75,8 +75,15 @@ POINTS = {
     "np2": ["--np", "2"],
     "soft-kn500-steps6-radial8": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6", "--radial-cells", "8"],
     "soft-kn500-steps6": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6"],
+    "flux": ["--coating", "flux"],
+    "shadow": ["--coating", "shadow"],
+    "lab": ["--frame", "lab"],
 }
 QUANTITIES = ["cv", "circ_paper", "circ_exact", "drop", "inner_radius", "profile"]
+
+
+# Points that change the model, not the numerics: measured like the others, never a preset.
+MODEL_CHOICES = {"DiFelice", "inviscid", "flux", "shadow", "lab"}
 
 
 def bed(seed):
@@ -86,7 +93,10 @@ def bed(seed):
 
 def run(name, options, seed, end, base):
     folder = os.path.join(base, f"{name}-seed{seed}")
-    command = [DRIVER, "--umf", "annulus", "--end", repr(end), "--restart", bed(seed)] + options
+    # the lab frame starts from the bed spun up in the lab frame (the driver's default, made when
+    # missing): another bed, so its errors hold the bed-to-bed spread the noise floor measures
+    lab = "--frame" in options and options[options.index("--frame") + 1] == "lab"
+    command = [DRIVER, "--umf", "annulus", "--end", repr(end)] + ([] if lab else ["--restart", bed(seed)]) + options
     stamp = os.path.join(folder, "work_precision_options.json")
     if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp) and json.load(open(stamp)) == command[1:]:
         return folder
@@ -188,7 +198,7 @@ FAST_FLOORS = 2.0  # fast: Cv and the exact circulation time within this many no
 
 def presets(ok, floor, paper_cost, ref_costs):
     """The presets of the case drivers (--preset, cases/common/driver_lib.sh) from the study:
-    accurate = the reference; paper = the paper's settings; fast = the cheapest point whose Cv(t) and
+    accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics (not MODEL_CHOICES) whose Cv(t) and
     exact circulation time are within FAST_FLOORS noise floors of the reference. Within one floor (the
     issue's rule) no point is, on both (a single seed per point cannot resolve errors below about
     two floors); the issue's target, 3x cheaper than paper, is reported as measured."""
@@ -198,7 +208,7 @@ def presets(ok, floor, paper_cost, ref_costs):
     if not floor:  # one reference seed (--quick): no floor, no fast preset
         return {"rule_fast": "no noise floor with one reference seed", "fast": None, "paper": None, "accurate": None,
                 "fast_target_3x_met": False}
-    near = [r for r in ok if r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
+    near = [r for r in ok if r["point"] not in MODEL_CHOICES and r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
     fast = min(near, key=lambda r: r["cpu_s"]) if near else None
     paper = next((r for r in ok if r["point"] == "paper"), None)
     return {"rule_fast": f"cheapest with cv and circ_exact within {FAST_FLOORS:g} noise floors",

@@ -57,6 +57,10 @@ $PRESETS_USAGE
                      the bed spun up at this G (no suffix at 10 G),
                      made by cases/rfb-dem/Allrun when missing); bed_spunup.dump and run_info.txt
                      must lie next to it
+  --coating residence|flux|shadow   coating model of fix spray/coating (default residence, the
+                     paper's eq. 19: C_m in DEM steps in the zone); flux: 1e-4 kg/s shared by the
+                     particles in the zone by projected area; shadow: the same on 2000 rays, a particle
+                     hidden behind another stays dry (C_m in kg; Cv does not depend on the rate)
   --track-seed N     seed of the choice of the 100 particles whose C_m(t) the paper's circulation
                      estimator samples every 1.5 ms (VTK-particles/tracked.txt; default 1)
   --run-dir DIR      output folder (default run/<variant>-G<G>-<M>umf[-annulus|-wenyu]-<frame> inside the case)
@@ -67,7 +71,7 @@ $PRESETS_USAGE
 USAGE
 }
 
-drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -80,6 +84,7 @@ while [[ $# -gt 0 ]]; do
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
         --track-seed) need "$@"; trackSeed="$2"; shift 2 ;;
+        --coating) need "$@"; coating="$2"; shift 2 ;;
         --swirl) need "$@"; swirl="$2"; shift 2 ;;
         --filter-wall) need "$@"; filterWall="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
@@ -123,6 +128,12 @@ positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90
 [[ "$filterWall" == frame && "$frame" == lab ]] && die "--filter-wall frame (turning with the vessel) needs --frame rotating"
 filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
+case "$coating" in  # fix spray/coating's model keyword; the unit of C_m in the results' manifest
+    residence) coatingModel="residence"; cmUnit="DEM steps in the spray zone (fix spray/coating model residence)" ;;
+    flux) coatingModel="flux 1e-4"; cmUnit="kg (fix spray/coating model flux 1e-4 kg/s)" ;;
+    shadow) coatingModel="shadow 1e-4 2000"; cmUnit="kg (fix spray/coating model shadow 1e-4 kg/s, 2000 rays)" ;;
+    *) die "--coating must be residence, flux or shadow, got '$coating'" ;;
+esac
 [[ "$voidage" == centre || "$voidage" == divided ]] || die "--voidage must be centre or divided, got '$voidage'"
 [[ "$drag" == ErgunWenYu || "$drag" == DiFelice || "$drag" == Beetstra ]] || die "--drag must be ErgunWenYu, DiFelice or Beetstra, got '$drag'"
 [[ "$drag" != ErgunWenYu && "$umf" == ramp ]] && die "--drag $drag needs --umf annulus or wenyu (the measured u_mf of --umf ramp is the paper's drag law's)"
@@ -217,7 +228,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
+        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"
@@ -254,7 +265,8 @@ postProcess -case "$runDir" -func writeCellCentres -time 0 > "$runDir/log.writeC
 "$PYTHON" "$COMMON/plot_coupled.py" "$runDir" --u0 "$u0" --omega "$omega" || die "plotting failed"
 # the run in the results format rfb-results/1 (docs/results-format.md), read back before the driver ends
 "$PYTHON" "$COMMON/write_results.py" "$runDir" --kind rfb --case "$(basename "$caseDir")" --G "$G" --u0 "$u0" \
-    --u0-over-umf "$multiple" --notes "$variant slice, $frame frame, model $model, voidage $voidage, umf $umf" ||
+    --u0-over-umf "$multiple" --notes "$variant slice, $frame frame, model $model, voidage $voidage, umf $umf, coating $coating" \
+    --cm-unit "$cmUnit" ||
     die "$runDir/results: rfb-results/1 not written or not valid (write_results.py)"
 preset_report "$runDir/summary.txt"
 echo "Allrun: $(tail -1 "$runDir/summary.txt")"

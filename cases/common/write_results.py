@@ -145,6 +145,7 @@ def main():
     p.add_argument("--u0", type=float, default=None, help="superficial gas velocity, m/s (default: couplingProperties)")
     p.add_argument("--u0-over-umf", type=float, default=None)
     p.add_argument("--notes", default="")
+    p.add_argument("--cm-unit", default=CM_UNIT, help=f"unit of C_m in the manifest (default: {CM_UNIT})")
     p.add_argument("--out", default=None, help="default RUN/results")
     a = p.parse_args()
     out = a.out or os.path.join(a.run, "results")
@@ -154,7 +155,7 @@ def main():
                     "G": a.G if a.G is not None else (1.0 if a.kind == "fb" else None),
                     "u0": a.u0 if a.u0 is not None else manifest.pop("u0"), "u0_over_umf": a.u0_over_umf,
                     "particles": manifest.pop("particles"), "coating_start": manifest.pop("coating_start"),
-                    "notes": a.notes, "cm_unit": CM_UNIT, "source": os.path.abspath(a.run), **manifest}
+                    "notes": a.notes, "cm_unit": a.cm_unit, "source": os.path.abspath(a.run), **manifest}
         results.write(out, manifest, **tables)
         back = results.read(out)
     except (ResultsError, OSError) as e:

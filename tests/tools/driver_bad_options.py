@@ -28,6 +28,7 @@ CASES = [
     (RFB, ["--dem-dt", "0"], "--dem-dt must be > 0, got '0'"),
     (RFB, ["--kn", "stiff"], "--kn expects a non-negative number, got 'stiff'"),
     (RFB, ["--drag", "Stokes"], "--drag must be ErgunWenYu, DiFelice or Beetstra, got 'Stokes'"),
+    (RFB, ["--coating", "paint"], "--coating must be residence, flux or shadow, got 'paint'"),
     (RFB, ["--drag", "DiFelice"], "--drag DiFelice needs --umf annulus or wenyu"),
     (RFB, ["--preset", "turbo"], "--preset must be fast, paper or accurate, got 'turbo'"),
     (FB, ["--preset", "slow"], "--preset must be fast, paper or accurate, got 'slow'"),
