@@ -6,6 +6,7 @@ add_library(rfbLiggghtsStyles SHARED
   fix_spray_coating.cpp
   fix_cfd_force.cpp
   fix_stability_guard.cpp
+  pair_gran_paper.cpp
   per_atom_store.cpp)
 target_include_directories(rfbLiggghtsStyles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rfbLiggghtsStyles PUBLIC LIGGGHTS::liggghts rfbCoupling)

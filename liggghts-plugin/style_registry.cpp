@@ -9,8 +9,10 @@
 #include "fix_rotating_frame.h"
 #include "fix_spray_coating.h"
 #include "fix_stability_guard.h"
+#include "force.h"
 #include "lammps.h"
 #include "modify.h"
+#include "pair_gran_paper.h"
 
 using LAMMPS_NS::Fix;
 using LAMMPS_NS::LAMMPS;
@@ -41,6 +43,12 @@ Fix* createFix(LAMMPS* lmp, int narg, char** arg)
     return new T(lmp, narg, arg);
 }
 
+template <typename T>
+LAMMPS_NS::Pair* createPair(LAMMPS* lmp)
+{
+    return new T(lmp);
+}
+
 FixMap* fixMap(LAMMPS* lmp)
 {
     if (!lmp || !lmp->modify) return nullptr;
@@ -67,6 +75,8 @@ void registerStyles(LAMMPS* lmp)
     (*map)["spray/coating"] = &createFix<LAMMPS_NS::FixSprayCoating>;
     (*map)["cfd/force"] = &createFix<LAMMPS_NS::FixCfdForce>;
     (*map)["stability/guard"] = &createFix<LAMMPS_NS::FixStabilityGuard>;
+    // pair_style gran with the paper kernel: the stock style's name, which LIGGGHTS' fixes look for
+    if (lmp->force && lmp->force->pair_map) (*lmp->force->pair_map)["gran"] = &createPair<LAMMPS_NS::PairGranPaper>;
 }
 
 bool stylesRegistered(LAMMPS* lmp)

@@ -11,6 +11,9 @@ Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s 
   rotating+residence-noskip, +flux-noskip   the same with `skip no reduce 1`: every particle
                  tested every step, the flux model's area summed over the ranks every step (the
                  fix before issue 10's skip)
+  rotating-stockkernel   rotating, with LIGGGHTS' own pair loop (pair_style gran ... kernel stock)
+                 instead of liggghts-rfb's paper kernel (the default of pair_style gran in
+                 liggghts-rfb, doc/pair_gran_paper.txt); the Pair time of the two is reported
   rest-frame     the vessel at rest: fix rotating/frame omega 0 0 0 with its gravity keyword (the
                  fix then hooks only gravity into the step; issue 10 asks to measure that an
                  omega of 0 costs nothing)
@@ -91,6 +94,9 @@ def script(config, restart, meshes):
         text += f"include {CASE}/DEM/frame_lab.in\n"
     else:
         text += f"include {CASE}/DEM/frame_rotating.in\n"
+        if config == "rotating-stockkernel":
+            text += ("pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock\n"
+                     "pair_coeff * *\n")
         model = config.split("+")[1] if "+" in config else None
         if model:
             noskip = model.endswith("-noskip")
@@ -126,7 +132,9 @@ def measure(binary, text, steps, np, work, perf_data=None):
     if "f_spray[11]" in text and rows:
         fix = tuple(float(v) for v in rows[-1][2:])
     other = re.findall(r"Other time \(%\) = (\S+)", log)
-    return float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1, fix, float(other[-1])
+    pair = re.findall(r"Pair  time \(%\) = (\S+)", log)
+    return (float(seconds), int(nsteps), int(atoms), int(builds[-1]) if builds else -1, fix, float(other[-1]),
+            float(pair[-1]))
 
 
 # perf symbols -> groups of the profile (first match wins)
@@ -180,7 +188,7 @@ def profile(a, config, ranks, ours):
         for n in ranks:
             data = os.path.join(work, f"perf{n}.data")
             binary = "/usr/bin/liggghts" if config.startswith("lab") else ours
-            seconds, steps, atoms, builds, _, _ = measure(binary, script(config, a.restart, meshes), a.steps, n, work, data)
+            seconds, steps, atoms, builds, _, _, _ = measure(binary, script(config, a.restart, meshes), a.steps, n, work, data)
             rows = perf_table(data)
             groups = {g: 0.0 for g, _ in GROUPS}
             for symbol, share in rows.items():
@@ -205,7 +213,7 @@ def main():
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--np", default="1,2")
     p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow,"
-                                        "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity")
+                                        "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity,rotating-stockkernel")
     p.add_argument("--out", default=None, help="default build/benchmarks/dem_benchmark.md (dem_profile.md with --perf)")
     p.add_argument("--perf", metavar="CONFIG", help="profile this configuration with Linux perf instead")
     a = p.parse_args()
@@ -228,6 +236,7 @@ def main():
     times = {(c, n): [] for c in configs for n in ranks}
     shares = {(c, n): [] for c in configs for n in ranks}
     others = {(c, n): [] for c in configs for n in ranks}
+    pairs = {(c, n): [] for c in configs for n in ranks}
     info = {}
     with tempfile.TemporaryDirectory() as work:
         meshes = os.path.join(work, "meshes")
@@ -237,10 +246,11 @@ def main():
             for n in ranks:
                 for c in configs:
                     binary = "/usr/bin/liggghts" if c.startswith("lab") else ours
-                    seconds, steps, atoms, builds, fix, other = measure(binary, script(c, a.restart, meshes), a.steps,
-                                                                         n, work)
+                    seconds, steps, atoms, builds, fix, other, pair = measure(binary, script(c, a.restart, meshes),
+                                                                                a.steps, n, work)
                     times[(c, n)].append(seconds)
                     others[(c, n)].append(other)
+                    pairs[(c, n)].append(pair)
                     info[(c, n)] = (steps, atoms, builds, fix)
                     if fix:
                         shares[(c, n)].append(100 * fix[0] / seconds)
@@ -251,8 +261,8 @@ def main():
     lines = [f"DEM cost on the spun-up bed ({info[(configs[0], ranks[0])][1]} particles, 10 G), "
              f"{a.steps} steps, median of {a.repeats}; us per particle-step = wall / (steps x particles)", "",
              "| configuration | ranks | wall s | us/particle-step | vs lab-stock | vs rotating | neighbour builds "
-             "| Other s (median) | fix spray/coating, % of the loop (median) | full passes | tested per step |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| Pair s (median) | Other s (median) | fix spray/coating, % of the loop (median) | full passes | tested per step |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for n in ranks:
         base_lab = statistics.median(times[("lab-stock", n)]) if ("lab-stock", n) in times else None
         base_rot = statistics.median(times[("rotating", n)]) if ("rotating", n) in times else None
@@ -265,7 +275,7 @@ def main():
             own = (f"{statistics.median(shares[(c, n)]):.2f} | {100 * fix[1]:.1f} % | {fix[2]:.0f}" if fix
                    else "- | - | -")
             lines.append(f"| {c} | {n} | {t:.2f} | {us:.3f} | {vs_lab} | {vs_rot} | {builds} | "
-                         f"{statistics.median(others[(c, n)]):.3f} | {own} |")
+                         f"{statistics.median(pairs[(c, n)]):.3f} | {statistics.median(others[(c, n)]):.3f} | {own} |")
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     open(a.out, "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))

@@ -6,6 +6,7 @@ add_executable(rfbLiggghtsTests
   test_fix_spray_coating.cpp
   test_contact_law.cpp
   test_restart.cpp
+  test_pair_gran_paper.cpp
   test_fix_stability_guard.cpp
   paper_contact.cpp
   $<TARGET_OBJECTS:rfbBcastHook>)

@@ -64,7 +64,7 @@ void LiggghtsSession::paperSetup(double half, const std::string& boundary)
     paperContactLaw();
 }
 
-void LiggghtsSession::paperContactLaw()
+void LiggghtsSession::paperContactLaw(const std::string& pairStyle)
 {
     const double m = particleMass();
     // Two types: 1 = particles, 2 = walls. Damping per pair from its reduced mass (eq. 12).
@@ -83,7 +83,8 @@ void LiggghtsSession::paperContactLaw()
     pair("gamman_abs", gammaPP, gammaPW);
     pair("gammat_abs", gammaPP, gammaPW);
     pair("coefficientFriction", 0.32, 0.34);
-    commands({"pair_style gran model hooke/stiffness tangential history absolute_damping on",
+    commands({pairStyle.empty() ? "pair_style gran model hooke/stiffness tangential history absolute_damping on"
+                                : pairStyle,
               "pair_coeff * *"});
     std::ostringstream t;
     t.precision(17);

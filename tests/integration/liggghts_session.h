@@ -35,7 +35,8 @@ public:
     // fix nve/sphere on all.
     void paperSetup(double half, const std::string& boundary = "f f f");
     // Only the contact law and time step (e.g. again after read_restart).
-    void paperContactLaw();
+    // pairStyle: the pair_style line (default the stock gran with the paper's law).
+    void paperContactLaw(const std::string& pairStyle = "");
     void addParticle(int tag, const rfb::Vector3& x, const rfb::Vector3& v);
 
     int count() const;

@@ -1,0 +1,152 @@
+// pair_style gran's paper kernel (liggghts-rfb) against LIGGGHTS' own loop (kernel stock) with the
+// paper's law: the same bed to the bit, the kernel really used, restarts, other models left alone.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "force.h"
+#include "lammps.h"
+#include "liggghts_session.h"
+#include "pair_gran_paper.h"
+
+using rfb::Vector3;
+using rfbtest::LiggghtsSession;
+
+namespace {
+
+const char* paperKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on";
+const char* stockKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock";
+
+// A dense, sliding, spinning pile: 288 particles dropped at 10 G into a 2 cm box with walls,
+// shaken by random initial velocities; after 0.06 s most of them touch several others.
+void makePile(LiggghtsSession& session, bool paper, bool absoluteDamping = true)
+{
+    session.paperSetup(0.011);
+    if (absoluteDamping) {
+        session.commands({paper ? paperKernel : stockKernel, "pair_coeff * *"});
+    } else {
+        // damping per unit reduced mass (1/s): the kernel's other branch
+        session.commands({"fix gn all property/global gamman peratomtypepair 2 40 40 40 40",
+                          "fix gt all property/global gammat peratomtypepair 2 40 40 40 40",
+                          std::string("pair_style gran model hooke/stiffness tangential history") + (paper ? "" : " kernel stock"),
+                          "pair_coeff * *"});
+    }
+    unsigned seed = 777u;
+    auto uniform = [&seed]() { seed = seed * 1103515245u + 12345u; return (seed >> 8) / 16777216.0; };
+    int tag = 1;
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 6; ++j)
+            for (int i = 0; i < 6; ++i) {
+                const Vector3 x{-0.007 + 0.0028 * i + 0.0004 * (uniform() - 0.5),
+                                -0.007 + 0.0028 * j + 0.0004 * (uniform() - 0.5), -0.008 + 0.0024 * k};
+                session.addParticle(tag++, x, {0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5)});
+            }
+    std::vector<std::string> walls;
+    for (const char* plane : {"xplane -0.009", "xplane 0.009", "yplane -0.009", "yplane 0.009", "zplane -0.0095"})
+        walls.push_back(std::string("fix w") + std::to_string(walls.size()) +
+                        " all wall/gran model hooke/stiffness tangential history primitive type 2 " + plane +
+                        " absolute_damping on");
+    session.commands(walls);
+    session.commands({"fix integrate all nve/sphere", "fix grav all gravity 98.1 vector 0 0 -1"});
+}
+
+std::vector<double> state(LiggghtsSession& session)
+{
+    std::vector<double> s;
+    for (int tag = 1; tag <= session.count(); ++tag) {
+        const Vector3 x = session.position(tag), v = session.velocity(tag);
+        for (double value : {x.x, x.y, x.z, v.x, v.y, v.z}) s.push_back(value);
+    }
+    return s;
+}
+
+int differences(const std::vector<double>& a, const std::vector<double>& b)
+{
+    int n = a.size() == b.size() ? 0 : 1;
+    for (size_t k = 0; k < a.size() && k < b.size(); ++k) n += a[k] != b[k];
+    return n;
+}
+
+LAMMPS_NS::PairGranPaper* kernel(LiggghtsSession& session)
+{
+    return dynamic_cast<LAMMPS_NS::PairGranPaper*>(session.lmp->force->pair);
+}
+
+}  // namespace
+
+TEST(PairGranPaper, same_bed_as_the_stock_loop_to_the_bit)
+{
+    // Positions and velocities of every particle after 4000 steps of a pile with sticking and
+    // sliding contacts (both branches of the Coulomb cap), new and broken contacts and
+    // neighbour-list builds: a single different rounding anywhere would grow into a difference.
+    LiggghtsSession stock, paper;
+    makePile(stock, false);
+    makePile(paper, true);
+    stock.command("run 4000");
+    paper.command("run 4000");
+    ASSERT_NE(kernel(paper), nullptr);
+    ASSERT_NE(kernel(stock), nullptr);
+    EXPECT_EQ(differences(state(stock), state(paper)), 0);
+    EXPECT_EQ(kernel(stock)->fastCalls(), 0);  // kernel stock: LIGGGHTS' own loop every step
+    // the specialised loop did the work: the stock one only where thermo asked for the virial
+    EXPECT_GE(kernel(paper)->fastCalls(), 3990);
+    EXPECT_LE(kernel(paper)->stockCalls(), 4);
+    EXPECT_EQ(paper.count(), 288);
+}
+
+TEST(PairGranPaper, same_bed_without_absolute_damping)
+{
+    LiggghtsSession stock, paper;
+    makePile(stock, false, false);
+    makePile(paper, true, false);
+    stock.command("run 3000");
+    paper.command("run 3000");
+    EXPECT_EQ(differences(state(stock), state(paper)), 0);
+    EXPECT_GE(kernel(paper)->fastCalls(), 2990);
+}
+
+TEST(PairGranPaper, restarted_run_continues_bit_identically)
+{
+    const std::string file = rfbtest::temporaryPath("gran_paper.restart");
+    std::vector<double> straight;
+    {
+        LiggghtsSession session;
+        makePile(session, true);
+        session.commands({"run 1500", "write_restart " + file, "run 1500"});
+        straight = state(session);
+    }
+    LiggghtsSession resumed;
+    resumed.commands({"atom_style granular", "atom_modify map array sort 0 0", "newton off",
+                      "communicate single vel yes", "units si", "read_restart " + file,
+                      "neighbor 0.0005 bin", "neigh_modify delay 0"});
+    resumed.paperContactLaw(paperKernel);
+    std::vector<std::string> walls;
+    for (const char* plane : {"xplane -0.009", "xplane 0.009", "yplane -0.009", "yplane 0.009", "zplane -0.0095"})
+        walls.push_back(std::string("fix w") + std::to_string(walls.size()) +
+                        " all wall/gran model hooke/stiffness tangential history primitive type 2 " + plane +
+                        " absolute_damping on");
+    resumed.commands(walls);
+    resumed.commands({"fix integrate all nve/sphere", "fix grav all gravity 98.1 vector 0 0 -1", "run 1500"});
+    std::remove(file.c_str());
+    ASSERT_NE(kernel(resumed), nullptr);
+    EXPECT_EQ(differences(straight, state(resumed)), 0);
+}
+
+TEST(PairGranPaper, other_models_run_the_stock_loop)
+{
+    // A law the kernel does not compute (Hertz here): the stock loop, every step.
+    LiggghtsSession session;
+    session.paperSetup(0.011);
+    session.commands({"fix Y all property/global youngsModulus peratomtype 1e7 1e7",
+                      "fix P all property/global poissonsRatio peratomtype 0.3 0.3",
+                      "fix e all property/global coefficientRestitution peratomtypepair 2 0.9 0.9 0.9 0.9",
+                      "pair_style gran model hertz tangential history", "pair_coeff * *"});
+    session.addParticle(1, {0, 0, 0}, {0.1, 0, 0});
+    session.addParticle(2, {0.0021, 0, 0}, {-0.1, 0, 0});
+    session.commands({"fix integrate all nve/sphere", "run 200"});
+    ASSERT_NE(kernel(session), nullptr);
+    EXPECT_EQ(kernel(session)->fastCalls(), 0);
+    EXPECT_GE(kernel(session)->stockCalls(), 200);
+}
