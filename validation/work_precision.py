@@ -198,8 +198,8 @@ FAST_FLOORS = 2.0  # fast: Cv and the exact circulation time within this many no
 
 def presets(ok, floor, paper_cost, ref_costs):
     """The presets of the case drivers (--preset, cases/common/driver_lib.sh) from the study:
-    accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics (not MODEL_CHOICES) whose Cv(t) and
-    exact circulation time are within FAST_FLOORS noise floors of the reference. Within one floor (the
+    accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics
+    (not MODEL_CHOICES) whose Cv(t) and exact circulation time are within FAST_FLOORS noise floors of the reference. Within one floor (the
     issue's rule) no point is, on both (a single seed per point cannot resolve errors below about
     two floors); the issue's target, 3x cheaper than paper, is reported as measured."""
     def entry(r):
@@ -208,7 +208,8 @@ def presets(ok, floor, paper_cost, ref_costs):
     if not floor:  # one reference seed (--quick): no floor, no fast preset
         return {"rule_fast": "no noise floor with one reference seed", "fast": None, "paper": None, "accurate": None,
                 "fast_target_3x_met": False}
-    near = [r for r in ok if r["point"] not in MODEL_CHOICES and r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
+    near = [r for r in ok if r["point"] not in MODEL_CHOICES and r["cv"] <= FAST_FLOORS * floor["cv"]
+            and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
     fast = min(near, key=lambda r: r["cpu_s"]) if near else None
     paper = next((r for r in ok if r["point"] == "paper"), None)
     return {"rule_fast": f"cheapest with cv and circ_exact within {FAST_FLOORS:g} noise floors",
