@@ -199,9 +199,10 @@ FAST_FLOORS = 2.0  # fast: Cv and the exact circulation time within this many no
 def presets(ok, floor, paper_cost, ref_costs):
     """The presets of the case drivers (--preset, cases/common/driver_lib.sh) from the study:
     accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics
-    (not MODEL_CHOICES) whose Cv(t) and exact circulation time are within FAST_FLOORS noise floors of the reference. Within one floor (the
-    issue's rule) no point is, on both (a single seed per point cannot resolve errors below about
-    two floors); the issue's target, 3x cheaper than paper, is reported as measured."""
+    (not MODEL_CHOICES) whose Cv(t) and exact circulation time are within FAST_FLOORS noise floors of
+    the reference. Within one floor (the issue's rule) no point is, on both (a single seed per point
+    cannot resolve errors below about two floors); the issue's target, 3x cheaper than paper, is
+    reported as measured."""
     def entry(r):
         return {"point": r["point"], "options": r["options"], "cpu_s": r["cpu_s"], "speedup_vs_paper": r["speedup_vs_paper"],
                 "errors": {k: r[k] for k in QUANTITIES}, "errors_in_floors": {k: r[k] / floor[k] for k in QUANTITIES if floor.get(k)}}
