@@ -19,6 +19,19 @@ namespace {
 const char* paperKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on";
 const char* stockKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock";
 
+// The pile's five walls, the integrator and 10 G (again after read_restart: fixes are not kept).
+void pileBoxAndGravity(LiggghtsSession& session)
+{
+    std::vector<std::string> lines;
+    for (const char* plane : {"xplane -0.009", "xplane 0.009", "yplane -0.009", "yplane 0.009", "zplane -0.0095"})
+        lines.push_back(std::string("fix w") + std::to_string(lines.size()) +
+                        " all wall/gran model hooke/stiffness tangential history primitive type 2 " + plane +
+                        " absolute_damping on");
+    lines.push_back("fix integrate all nve/sphere");
+    lines.push_back("fix grav all gravity 98.1 vector 0 0 -1");
+    session.commands(lines);
+}
+
 // A dense, sliding, spinning pile: 288 particles dropped at 10 G into a 2 cm box with walls,
 // shaken by random initial velocities; after 0.06 s most of them touch several others.
 void makePile(LiggghtsSession& session, bool paper, bool absoluteDamping = true)
@@ -43,13 +56,7 @@ void makePile(LiggghtsSession& session, bool paper, bool absoluteDamping = true)
                                 -0.007 + 0.0028 * j + 0.0004 * (uniform() - 0.5), -0.008 + 0.0024 * k};
                 session.addParticle(tag++, x, {0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5)});
             }
-    std::vector<std::string> walls;
-    for (const char* plane : {"xplane -0.009", "xplane 0.009", "yplane -0.009", "yplane 0.009", "zplane -0.0095"})
-        walls.push_back(std::string("fix w") + std::to_string(walls.size()) +
-                        " all wall/gran model hooke/stiffness tangential history primitive type 2 " + plane +
-                        " absolute_damping on");
-    session.commands(walls);
-    session.commands({"fix integrate all nve/sphere", "fix grav all gravity 98.1 vector 0 0 -1"});
+    pileBoxAndGravity(session);
 }
 
 std::vector<double> state(LiggghtsSession& session)
@@ -122,13 +129,8 @@ TEST(PairGranPaper, restarted_run_continues_bit_identically)
                       "communicate single vel yes", "units si", "read_restart " + file,
                       "neighbor 0.0005 bin", "neigh_modify delay 0"});
     resumed.paperContactLaw(paperKernel);
-    std::vector<std::string> walls;
-    for (const char* plane : {"xplane -0.009", "xplane 0.009", "yplane -0.009", "yplane 0.009", "zplane -0.0095"})
-        walls.push_back(std::string("fix w") + std::to_string(walls.size()) +
-                        " all wall/gran model hooke/stiffness tangential history primitive type 2 " + plane +
-                        " absolute_damping on");
-    resumed.commands(walls);
-    resumed.commands({"fix integrate all nve/sphere", "fix grav all gravity 98.1 vector 0 0 -1", "run 1500"});
+    pileBoxAndGravity(resumed);
+    resumed.command("run 1500");
     std::remove(file.c_str());
     ASSERT_NE(kernel(resumed), nullptr);
     EXPECT_EQ(differences(straight, state(resumed)), 0);
