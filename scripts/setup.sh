@@ -2,12 +2,18 @@
 # Set-up used by both README commands: install the Debian packages that are missing (and only
 # those), configure and build. A second run installs nothing and rebuilds only what changed.
 #   scripts/setup.sh [BUILD_DIR]      (default: build)
+#   RFB_VALIDATION=1 scripts/setup.sh [BUILD_DIR]   also the packages of the validation pictures
 set -eu
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${1:-$ROOT/build}
 
 PACKAGES="build-essential cmake libgtest-dev openmpi-bin libopenmpi-dev liggghts libliggghts-dev \
 python3 python3-numpy python3-scipy python3-matplotlib openfoam libopenfoam dpkg-dev bzip2 xz-utils patch"
+# RFB_VALIDATION=1: also what the validation scripts' pictures need (Figs. 6, 7, 12: VTK under a
+# virtual X display; the ParaView state file's check). Not needed to build or to run the tests.
+if [ "${RFB_VALIDATION:-0}" = 1 ]; then
+  PACKAGES="$PACKAGES python3-vtk9 xvfb paraview python3-paraview"
+fi
 
 missing=""
 for p in $PACKAGES; do

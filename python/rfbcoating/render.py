@@ -21,15 +21,27 @@ class RenderError(Exception):
     """A picture that cannot be made; the message names the file or the package."""
 
 
+class RendererMissing(RenderError):
+    """This machine lacks a package the pictures need (VTK, xvfb): the message names it. Callers
+    may skip rather than fail (ctest's skip code 77); `RFB_VALIDATION=1 scripts/setup.sh` installs
+    the packages."""
+
+
 def in_virtual_display(argv):
     """Re-run this script under xvfb-run when there is no X display (returns only when there is one)."""
     if os.environ.get("DISPLAY") or os.environ.get("RFB_IN_XVFB"):
         return
     xvfb = shutil.which("xvfb-run")
     if not xvfb:
-        raise RenderError("no X display and no xvfb-run: apt-get install xvfb (VTK renders through X)")
+        raise RendererMissing("no X display and no xvfb-run: apt-get install xvfb (VTK renders through X), "
+                              "or RFB_VALIDATION=1 scripts/setup.sh")
     env = dict(os.environ, RFB_IN_XVFB="1")
     os.execve(xvfb, [xvfb, "-a", "-s", "-screen 0 1600x1200x24", sys.executable] + argv, env)
+
+
+def require_vtk():
+    """Raises RendererMissing when VTK for Python is not installed."""
+    _vtk()
 
 
 def _vtk():
@@ -37,7 +49,8 @@ def _vtk():
         import vtk  # noqa: F401
         return vtk
     except ImportError:
-        raise RenderError("VTK for Python is missing: apt-get install python3-vtk9") from None
+        raise RendererMissing("VTK for Python is missing: apt-get install python3-vtk9, "
+                              "or RFB_VALIDATION=1 scripts/setup.sh") from None
 
 
 def read_particles(path):

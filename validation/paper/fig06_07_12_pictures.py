@@ -131,6 +131,10 @@ def main():
     a = p.parse_args()
     try:
         render.in_virtual_display(sys.argv)
+        render.require_vtk()
+    except render.RendererMissing as e:
+        print(f"fig06_07_12: skipped: {e}")
+        sys.exit(77)  # a package this machine lacks: ctest reports a skip, not a failure
     except render.RenderError as e:
         sys.exit(f"fig06_07_12: {e}")
     rfb = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
