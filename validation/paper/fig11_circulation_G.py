@@ -6,6 +6,7 @@ Reported: each against the paper's 0.68 s at 10 G, and divided by the vessel per
 Uses the runs of fig10_cv_G.py (made when missing).
 
   validation/paper/fig11_circulation_G.py [--quick] [--end 5.3]"""
+import os
 import sys
 
 import matplotlib
@@ -15,6 +16,7 @@ import numpy as np  # noqa: E402
 
 import paper_runs as pr  # noqa: E402
 from fig10_cv_G import GS, runs_for  # noqa: E402
+from rfbcoating import circulation  # noqa: E402
 
 
 def main():
@@ -36,11 +38,11 @@ def main():
         ax.plot(GS, values, "o", label=name)
         ax.plot(GS, [slope * g + intercept for g in GS], ":")
     for G, folder in runs.items():
-        times, cms, _ = pr.circulation.read_tracked(pr.os.path.join(folder, "VTK-particles", "tracked.txt"),
+        times, cms, _ = circulation.read_tracked(os.path.join(folder, "VTK-particles", "tracked.txt"),
                                                     pr.case_value(folder, "demTimeStep"))
-        by_gap = pr.circulation.sensitivity(times, cms)
+        by_gap = circulation.sensitivity(times, cms)
         items.append(pr.item(f"paper's estimator at {G} G against the merge gap (the default is a tenth of the "
-                             f"period, {1e3 * pr.circulation.default_gap(pr.period(folder)):.1f} ms)",
+                             f"period, {1e3 * circulation.default_gap(pr.period(folder)):.1f} ms)",
                              ", ".join(f"{1e3 * g:g} ms: {m:.3f} s" for g, m in by_gap.items()), True, note="reported"))
     items.append(pr.item("mean circulation time at 10 G, paper's estimator (s)", f"{paper[0]:.3f}", True,
                          paper=pr.PAPER_CIRCULATION["RFB 10 G"],
