@@ -98,12 +98,16 @@ def spun_up_bed(seed=1):
 
 
 def circulation_times(run):
-    """(exact, paper's) circulation time of a coupled run: the fix's mean over every particle and
-    step (the last meanCirculationTime of postProcessing/coating.csv) and the paper's estimator on
-    the tracked particles (rfbcoating.circulation.summary, its dict)."""
+    """(exact, paper's) circulation time of a coupled run (RFB or FB): the fix's mean over every
+    particle and step (the last meanCirculationTime of postProcessing/coating.csv) and the paper's
+    estimator on the tracked particles (rfbcoating.circulation.summary, its dict)."""
     from . import circulation
     coating = read_table(os.path.join(run, "postProcessing", "coating.csv"), ("time", "meanCirculationTime"))
-    numbers = read_coupled_case(run)
+    # RFB and FB runs alike: the DEM step is required, the vessel's rate only where it turns
+    numbers = dict(coupling_entries(run))
+    if "demTimeStep" not in numbers:
+        sys.exit(f"{run}/constant/couplingProperties: no demTimeStep")
     times, cms, _ = circulation.read_tracked(os.path.join(run, "VTK-particles", "tracked.txt"), numbers["demTimeStep"])
-    period = 2 * 3.141592653589793 / numbers["vesselOmega"] if numbers["vesselOmega"] else None
+    omega = numbers.get("vesselOmega")
+    period = 2 * 3.141592653589793 / omega if omega else None
     return float(coating["meanCirculationTime"][-1]), circulation.summary(times, cms, period=period)

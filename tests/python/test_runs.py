@@ -98,5 +98,45 @@ class BuildBin(unittest.TestCase):
         self.assertIn("scripts/setup.sh", str(e.exception.code))
 
 
+FB_PROPERTIES = """FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }
+liggghtsCoeffs
+{
+    demTimeStep         1.5e-05;   // s
+}
+"""
+
+
+def tracked_dump(path, cms_by_step):
+    """A LIGGGHTS text dump of two particles' C_m, one snapshot per (step, (cm1, cm2))."""
+    with open(path, "w") as f:
+        for step, cms in cms_by_step:
+            f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+                    "ITEM: ATOMS id f_spray[1]\n")
+            for k, cm in enumerate(cms):
+                f.write(f"{k + 1} {cm}\n")
+
+
+class CirculationTimes(unittest.TestCase):
+    def test_a_bed_that_does_not_turn(self):
+        # The FB's couplingProperties has no vesselOmega and no filterRadius: the circulation
+        # times are read all the same, without a period (fig13 read the FB through the RFB's
+        # required numbers and stopped).
+        with tempfile.TemporaryDirectory() as run:
+            os.makedirs(os.path.join(run, "constant"))
+            os.makedirs(os.path.join(run, "postProcessing"))
+            os.makedirs(os.path.join(run, "VTK-particles"))
+            with open(os.path.join(run, "constant", "couplingProperties"), "w") as f:
+                f.write(FB_PROPERTIES)
+            with open(os.path.join(run, "postProcessing", "coating.csv"), "w") as f:
+                f.write("step,time,meanCirculationTime\n100,0.0015,0.25\n200,0.003,0.5\n")
+            # particle 1 in the zone at steps 100-200, out, back at 600: one interval
+            steps = [(100 * k, (min(k, 2) + max(k - 5, 0), 0)) for k in range(0, 8)]
+            tracked_dump(os.path.join(run, "VTK-particles", "tracked.txt"), steps)
+            exact, paper = runs.circulation_times(run)
+        self.assertEqual(exact, 0.5)
+        self.assertNotIn("period_s", paper)
+        self.assertEqual(paper["particles"], 2)
+
+
 if __name__ == "__main__":
     unittest.main()
