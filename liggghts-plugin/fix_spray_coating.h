@@ -39,9 +39,8 @@ class FixSprayCoating : public Fix {
   enum Model { RESIDENCE, FLUX, SHADOW };
   enum Output { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED,
                 SPRAYED, OVERSPRAY, SECONDS, FULL_PASSES, TESTED_PER_STEP, NOUTPUT };
-  // The first NSTATISTICS entries are the physics, written to the CSV; the rest are the fix's
-  // own cost (the skip's measured saving).
-  static constexpr int NSTATISTICS = SECONDS;
+  // Entries MEAN to OVERSPRAY are the physics, written to the CSV; SECONDS to TESTED_PER_STEP
+  // are the fix's own cost (the skip's measured saving).
   static constexpr int kMaxReduceEvery = 64;  // steps pending in the flux model: bits of a mask
 
  private:

@@ -14,7 +14,8 @@ using rfbtest::LiggghtsSession;
 namespace {
 const char* paperCone = "cone apex 0 0 0 axis 0 0 1 height 0.048 halfangle 30";
 enum { COATING = 0, PASSES, TIME_IN_ZONE, LAST_EXIT, IN_ZONE };
-enum { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED, SPRAYED, OVERSPRAY };
+enum { MEAN = 0, STD, CV, UNCOATED, CIRCULATION, ENTRIES, IN_ZONE_NOW, DEPOSITED, SPRAYED, OVERSPRAY, SECONDS,
+       FULL_PASSES, TESTED_PER_STEP };
 }  // namespace
 
 TEST(FixSprayCoating, straight_path_count_equals_analytic_chord_count)
@@ -199,8 +200,8 @@ CloudResult runCloud(const std::string& sprayOptions, int particles, int steps, 
     for (int tag = 1; tag <= particles; ++tag)
         for (int c = COATING; c <= IN_ZONE; ++c) r.perAtom.push_back(session.fixPerAtom("spray", tag, c));
     for (int k = MEAN; k <= OVERSPRAY; ++k) r.vector.push_back(session.fixVector("spray", k));
-    r.fullPasses = session.fixVector("spray", OVERSPRAY + 2);
-    r.testedPerStep = session.fixVector("spray", OVERSPRAY + 3);
+    r.fullPasses = session.fixVector("spray", FULL_PASSES);
+    r.testedPerStep = session.fixVector("spray", TESTED_PER_STEP);
     return r;
 }
 }  // namespace
@@ -267,6 +268,7 @@ TEST(FixSprayCoating, skip_is_off_without_a_displacement_bound)
     session.addParticle(2, {0.05, 0, -0.05}, {0, 0, 0});
     session.commands({"neigh_modify delay 10", "fix integrate all nve/sphere",
                       std::string("fix spray all spray/coating ") + paperCone, "run 50"});
-    EXPECT_EQ(session.fixVector("spray", OVERSPRAY + 2), 1.0);
-    EXPECT_EQ(session.fixVector("spray", OVERSPRAY + 3), 2.0);
+    EXPECT_EQ(session.fixVector("spray", FULL_PASSES), 1.0);
+    EXPECT_EQ(session.fixVector("spray", TESTED_PER_STEP), 2.0);
+    EXPECT_GT(session.fixVector("spray", SECONDS), 0.0);  // the fix's own timer ran
 }
