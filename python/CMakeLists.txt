@@ -13,7 +13,7 @@ endforeach()
 # Unit tests of the package (tests/python): the format's round trip and bad inputs, the coating
 # statistics against hand values, the importers, the lattice of the initial beds, the turning
 # bed's load, the MPI launcher, the coupled run's numbers, the logged run of the checks, taking a
-# run back to its checkpoint (--resume);
+# run back to its checkpoint (--resume), a trend against the seed spread;
 # rfb-compare through the build's wrapper.
 foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
               "rfbcoating_coating_statistics_match_hand_values;test_coating.py"
@@ -23,7 +23,8 @@ foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
               "rfbcoating_mpi_command_and_rank_counts;test_mpi.py"
               "rfbcoating_coupled_case_numbers_by_name;test_runs.py"
               "rfbcoating_logged_run_keeps_output_and_stops_on_failure;test_testing.py"
-              "rfbcoating_checkpoint_takes_a_run_back_to_its_checkpoint;test_checkpoint.py")
+              "rfbcoating_checkpoint_takes_a_run_back_to_its_checkpoint;test_checkpoint.py"
+              "rfbcoating_trend_holds_only_beyond_the_seed_spread;test_trends.py")
   list(GET _test 0 _name)
   list(GET _test 1 _file)
   add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/${_file})
@@ -36,5 +37,6 @@ set_tests_properties(rfbcoating_results_round_trip_and_bad_inputs rfbcoating_coa
                      rfbcoating_turning_bed_load_matches_hand_values rfbcoating_mpi_command_and_rank_counts
                      rfbcoating_coupled_case_numbers_by_name rfbcoating_logged_run_keeps_output_and_stops_on_failure
                      rfbcoating_checkpoint_takes_a_run_back_to_its_checkpoint
+                     rfbcoating_trend_holds_only_beyond_the_seed_spread
                      rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2 PROPERTIES LABELS unit
                      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

@@ -54,10 +54,15 @@ add_test(NAME rfb_umf_from_pressure_ramp_matches_packed_annulus
 set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIES LABELS validation TIMEOUT 3600)
 
 # The paper's figures (validation/paper/): quick mode, 0.6 s runs that check the pipeline end to
-# end (runs, readers, plots, results); the trends are asserted by the full runs only.
-foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb slice_against_full)
+# end (runs, readers, plots, results); the trends are asserted by the full runs only. Fig. 9 runs
+# two seeds per velocity, so that the seed runs and the trend against their spread are exercised.
+foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb slice_against_full cone_height)
+  set(_seeds "")
+  if(figure STREQUAL "fig09_cv_gas_velocity")
+    set(_seeds --seeds 2)
+  endif()
   add_test(NAME paper_${figure}_quick
-    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick)
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick ${_seeds})
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
 # the pictures need python3-vtk9 and xvfb (RFB_VALIDATION=1 scripts/setup.sh): skipped without them

@@ -3,21 +3,21 @@
 1.8 u_mf, the default operating point; docs/design.md#frames).
 
 A bed is chaotic: two runs that differ in the last bit differ in detail, so the two frames are
-compared as statistics, against the spread of the same statistics between two rotating-frame
-runs whose spun-up beds differ only by the random seed of their initial velocities
-(cases/rfb-dem/Allrun --seed). Compared, over the coupled time [--from, --end]:
+compared as statistics, against the spread of the same statistics between rotating-frame runs
+whose spun-up beds differ only by the random seed of their initial velocities (the seed runs of
+validation/paper/fig10_cv_G.py at 10 G, --seeds, default 3). Compared, over the coupled time [--from, --end]:
   1. bed pressure drop, time mean;
   2. inner bed radius, time mean of the 10th percentile of the particle radii (text dumps);
   3. Cv(t) of the coating mass: RMS of the relative difference over the common coating times;
   4. mean circulation time at the end, by the exact per-step statistic and by the paper's
      estimator (100 tracked particles, rfbcoating.circulation).
-A statistic passes when |lab - rotating| <= --factor x |seed 2 - rotating| (default 3): the
-frames agree within the scatter that a different bed of the same statistics shows. Writes
+A statistic passes when |lab - rotating| <= --factor x max_k |seed k - rotating| (default 3):
+the frames agree within the scatter that a different bed of the same statistics shows. Writes
 validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... with --quick).
 Exit 0: all pass; 1: one fails; 2: a run failed. With --quick a study: it asserts nothing (the
 statistics are evaluated and written, but short runs show no trend; only a failed run fails).
 
-  validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--quick]"""
+  validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--seeds 3] [--quick]"""
 import csv
 import json
 import os
@@ -28,18 +28,6 @@ import numpy as np
 from paper import paper_runs as pr
 from rfbcoating import circulation
 from rfbcoating.liggghts import read_dump
-
-
-def seed_bed(quick):
-    """A rotating-frame bed spun up from initial velocities of another seed (made when missing)."""
-    folder = os.path.join(pr.ROOT, "cases", "rfb-dem", "run", "reduced-rotating-seed2" + ("-quick" if quick else ""))
-    if not os.path.exists(os.path.join(folder, "bed_spunup.restart")):
-        command = [os.path.join(pr.ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--seed", "2",
-                   "--spinup", "0.5" if quick else "2.0", "--run-dir", folder]
-        print("coupled_frame_equivalence: " + " ".join(command), flush=True)
-        if pr.subprocess.run(command).returncode != 0:
-            sys.exit(2)
-    return os.path.join(folder, "bed_spunup.restart")
 
 
 def statistics(folder, t_from, t_end):
@@ -78,47 +66,53 @@ def cv_rms(a, b):
 
 
 def main():
-    p = pr.parser(__doc__, end=False)
+    p = pr.parser(__doc__, end=False, seeds=True)
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
     p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
     p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
     a = p.parse_args()
     end = pr.QUICK_END if a.quick else a.end
     t_from = 0.3 if a.quick else a.t_from
-    # the rotating run is the 10 G run of validation/paper/fig10_cv_G.py (longer: cut to the window);
-    # the others take its spray cone, so that only the frame or the bed differs
+    seeds = pr.seeds_of(a)
+    if len(seeds) < 2:
+        seeds = [1, 2]  # the spread needs a second bed, in quick mode too
+    # the rotating runs are the 10 G runs of validation/paper/fig10_cv_G.py (longer: cut to the
+    # window); the lab run takes their spray cone, so that only the frame or the bed differs
     rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
     options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
                "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")]
     runs = {"rotating": rotating,
-            "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick),
-            "rotating-seed2": pr.run_case("frames-rotating-seed2", "rfb-reduced/Allrun",
-                                          options + ["--restart", seed_bed(a.quick)], a.quick)}
+            "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick)}
+    for k in seeds[1:]:
+        runs[f"seed{k}"] = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick, seed=k)
     s = {k: statistics(v, t_from, end) for k, v in runs.items()}
+    others = [f"seed{k}" for k in seeds[1:]]
     items, rows = [], []
     for key, label in (("drop_pa", "bed pressure drop, time mean (Pa)"),
                        ("inner_radius_m", "inner bed radius, 10th percentile, time mean (m)"),
                        ("circulation_exact_s", "mean circulation time, exact per-step statistic (s)"),
                        ("circulation_paper_s", "mean circulation time, paper's estimator (s)")):
-        rot, lab, seed = s["rotating"][key], s["lab"][key], s["rotating-seed2"][key]
-        frames, spread = abs(lab - rot), abs(seed - rot)
-        rows.append([key, rot, lab, seed, frames, spread])
-        items.append(pr.item(label, f"rotating {rot:.5g}, lab {lab:.5g} (difference {frames:.3g}); seed 2 {seed:.5g} "
-                             f"(difference {spread:.3g})", frames <= a.factor * spread))
+        rot, lab = s["rotating"][key], s["lab"][key]
+        frames, spread = abs(lab - rot), max(abs(s[o][key] - rot) for o in others)
+        rows.append([key, rot, lab, ";".join("%.6g" % s[o][key] for o in others), frames, spread])
+        items.append(pr.item(label, f"rotating {rot:.5g}, lab {lab:.5g} (difference {frames:.3g}); "
+                             + ", ".join(f"seed {o[4:]} {s[o][key]:.5g}" for o in others)
+                             + f" (largest difference {spread:.3g})", frames <= a.factor * spread))
     frames_cv = cv_rms(s["rotating"]["_cv"], s["lab"]["_cv"])
-    spread_cv = cv_rms(s["rotating"]["_cv"], s["rotating-seed2"]["_cv"])
-    rows.append(["cv_rms_relative", 0, frames_cv, spread_cv, frames_cv, spread_cv])
+    by_seed = [cv_rms(s["rotating"]["_cv"], s[o]["_cv"]) for o in others]
+    rows.append(["cv_rms_relative", 0, frames_cv, ";".join("%.6g" % v for v in by_seed), frames_cv, max(by_seed)])
     items.append(pr.item("Cv(t): RMS relative difference over the common coating times",
-                         f"lab {frames_cv:.3f}; seed 2 {spread_cv:.3f}", frames_cv <= a.factor * spread_cv))
+                         f"lab {frames_cv:.3f}; " + ", ".join(f"seed {o[4:]} {v:.3f}" for o, v in zip(others, by_seed)),
+                         frames_cv <= a.factor * max(by_seed)))
     d = os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick else os.path.join(pr.ROOT, "validation", "results")
     os.makedirs(d, exist_ok=True)
     with open(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["statistic", "rotating", "lab", "rotating_seed2", "abs_lab_minus_rotating", "abs_seed2_minus_rotating"])
+        w.writerow(["statistic", "rotating", "lab", "other_seeds", "abs_lab_minus_rotating", "largest_abs_seed_minus_rotating"])
         w.writerows(rows)
     os.replace(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), os.path.join(d, "coupled_frame_equivalence.csv"))
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
-              "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor,
+              "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor, "seeds": seeds,
               "quick": a.quick, "items": items}
     with open(os.path.join(d, "coupled_frame_equivalence.json.tmp"), "w") as f:
         json.dump(result, f, indent=1)

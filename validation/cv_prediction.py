@@ -56,7 +56,8 @@ def model(t, a, t0):
 
 
 def long_series():
-    rows = [r for r in csv.DictReader(open(LONG)) if r["u0_over_umf"] == "1.8"]
+    # seed 1 (the driver's default bed; the file has a seed column since Fig. 9 runs several)
+    rows = [r for r in csv.DictReader(open(LONG)) if r["u0_over_umf"] == "1.8" and r.get("seed", "1") == "1"]
     if not rows:
         sys.exit(f"cv_prediction.py: {LONG}: no rows of u0_over_umf 1.8")
     return np.array([float(r["time"]) for r in rows]), np.array([float(r["cv"]) for r in rows])

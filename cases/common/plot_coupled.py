@@ -20,41 +20,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 from rfbcoating import circulation  # noqa: E402
 from rfbcoating.liggghts import read_dump  # noqa: E402
 from rfbcoating.openfoam import read_field, read_pressure_drop  # noqa: E402
-from rfbcoating.bed_load import turning_bed  # noqa: E402
+from rfbcoating.bed_load import turning_load  # noqa: E402
 from rfbcoating.params import read as paper_parameters  # noqa: E402
 from rfbcoating.runs import read_coupled_case  # noqa: E402
 
 R_VESSEL, BED_INNER, BUBBLE = 0.06, 0.048, 0.8  # m; settled bed's inner radius; voidage of a bubble cell
-
-
-def frame_rate(run):
-    """The frame's rate about the axis (0: lab frame), from couplingProperties' frame entry."""
-    m = re.search(r"^frame\s*\{\s*omega\s*\(\s*\S+\s+(\S+)\s+\S+\s*\)",
-                  open(os.path.join(run, "constant", "couplingProperties")).read(), re.M)
-    return float(m.group(1)) if m else 0.0
-
-
-def turning_load(run, case, omega, since):
-    """Mean of rfbcoating.bed_load.turning_bed over the particle dumps from `since` (s of the
-    coupled run) on: the fully fluidized drop of the bed as it turns, and its slip."""
-    folder = os.path.join(run, "VTK-particles")
-    if not os.path.isdir(folder):
-        return None
-    rho_p = paper_parameters()["rho"]
-    loads = []
-    for f in os.listdir(folder):
-        if not (f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
-            continue
-        step = int(f.split("_")[1].split(".")[0])
-        if step * case["demTimeStep"] - case["clockOrigin"] < since - 1e-9:
-            continue
-        d = read_dump(os.path.join(folder, f))
-        rows = [dict(x=x, z=z, vx=vx, vz=vz, radius=r)
-                for x, z, vx, vz, r in zip(d["x"], d["z"], d["vx"], d["vz"], d["radius"])]
-        loads.append(turning_bed(rows, frame_rate(run), omega, case["depth"], rho_p, case["filterRadius"]))
-    if not loads:
-        return None
-    return {k: sum(x[k] for x in loads) / len(loads) for k in loads[0]}
 
 
 def bed_radius(run, case, lines):

@@ -14,9 +14,12 @@ gas enters with the slip wall's swirl and keeps its angular momentum as it moves
 runs ahead of the frame and drags the bed along); 0.2-0.3 m/s ahead at r = 5 cm raises the
 load by 20-35 % (docs/verification-coupling.md).
 
-Used by cases/common/plot_coupled.py (summary.txt) and tests/tools/coupled_smoke.py (the RFB
-physics test). The axis is +y (the cases' meshes)."""
+Used by cases/common/plot_coupled.py (summary.txt), validation/paper/paper_runs.py (the figures'
+operating point) and tests/tools/coupled_smoke.py (the RFB physics test). The axis is +y (the
+cases' meshes)."""
 import math
+import os
+import re
 
 
 def turning_bed(rows, frame_omega, vessel_omega, depth, rho_p, filter_radius):
@@ -43,3 +46,37 @@ def turning_bed(rows, frame_omega, vessel_omega, depth, rho_p, filter_radius):
     scale = 1.0 / (2.0 * math.pi * depth)
     return {"full": full * scale, "at_vessel_rate": at_vessel * scale, "slip": slip / len(rows),
             "near_filter": near / len(rows)}
+
+
+def frame_rate(run):
+    """The frame's rate about the axis (0: lab frame), from RUN/constant/couplingProperties' frame
+    entry."""
+    m = re.search(r"^frame\s*\{\s*omega\s*\(\s*\S+\s+(\S+)\s+\S+\s*\)",
+                  open(os.path.join(run, "constant", "couplingProperties")).read(), re.M)
+    return float(m.group(1)) if m else 0.0
+
+
+def turning_load(run, case, omega, since):
+    """Mean of turning_bed over the particle dumps of a coupled run from `since` (s of the coupled
+    run) on: the fully fluidized drop of the bed as it turns, and its slip. case: the run's
+    rfbcoating.runs.read_coupled_case; omega: the vessel's rate. None without dumps."""
+    from rfbcoating.liggghts import read_dump
+    from rfbcoating.params import read as paper_parameters
+    folder = os.path.join(run, "VTK-particles")
+    if not os.path.isdir(folder):
+        return None
+    rho_p = paper_parameters()["rho"]
+    loads = []
+    for f in os.listdir(folder):
+        if not (f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
+            continue
+        step = int(f.split("_")[1].split(".")[0])
+        if step * case["demTimeStep"] - case["clockOrigin"] < since - 1e-9:
+            continue
+        d = read_dump(os.path.join(folder, f))
+        rows = [dict(x=x, z=z, vx=vx, vz=vz, radius=r)
+                for x, z, vx, vz, r in zip(d["x"], d["z"], d["vx"], d["vz"], d["radius"])]
+        loads.append(turning_bed(rows, frame_rate(run), omega, case["depth"], rho_p, case["filterRadius"]))
+    if not loads:
+        return None
+    return {k: sum(x[k] for x in loads) / len(loads) for k in loads[0]}

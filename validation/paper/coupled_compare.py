@@ -4,18 +4,19 @@ the rotating frame, and on 2 ranks against 1, compared with rfb-compare (docs/re
 against the seed-to-seed spread.
 
 A bed is chaotic: runs that differ in the last bit differ in detail. The tolerances therefore
-come from two rotating-frame runs on 1 rank whose spun-up beds differ only by the seed of their
-initial velocities (cases/rfb-dem/Allrun --seed 2): for each metric of rfb-compare,
-    tolerance = max(--factor x |seed 2 - seed 1|, rfb-compare's own sampling-error tolerance),
-(--factor 3: one pair estimates the spread roughly, sqrt 2 sigma on average). Then
+come from rotating-frame runs on 1 rank whose spun-up beds differ only by the seed of their
+initial velocities (the seed runs of validation/paper/fig10_cv_G.py at 10 G, --seeds, default 3:
+seeds 2 and 3 against seed 1): for each metric of rfb-compare,
+    tolerance = max(--factor x the largest |seed k - seed 1|, rfb-compare's own sampling-error tolerance),
+(--factor 3: two pairs estimate the spread roughly). Then
     lab frame against rotating (seed 1) and 2 ranks against 1 rank (seed 1)
 must hold every metric (rfb-compare exit 0). Every run is cut to the same coupled time [0, --end]
-(the seed-1 run is the 5.3 s run of validation/paper/fig10_cv_G.py). The runs are those of
-validation/coupled_frame_equivalence.py (lab, seed 2) plus one on 2 ranks, made when missing and
-reused when complete (paper_runs.run_case).
+(the seed runs are the 5.3 s runs of validation/paper/fig10_cv_G.py, made when missing). The lab
+run is that of validation/coupled_frame_equivalence.py, the 2-rank run is this script's; both are
+made when missing and reused when complete (paper_runs.run_case).
 
 Writes validation/results/coupled_compare/: the tolerances (tolerances.json), one rfb-compare report
-per pair (seed/, lab/, np2/: report.md, metrics.json, PNG) and summary.json (command, commit,
+per pair (seed2/, seed3/, lab/, np2/: report.md, metrics.json, PNG) and summary.json (command, commit,
 date, verdicts). Exit 0 when both comparisons hold, 1 when one fails, 2 when a run or a tool
 fails. With --quick (0.6 s runs, into validation/run/paper-quick/coupled_compare/) a study: it
 asserts nothing; it checks that the runs, the writers and rfb-compare work end to end.
@@ -35,19 +36,6 @@ from rfbcoating import results
 from rfbcoating.runs import build_bin
 
 TIMED = ("coating", "particles_cm", "pressure_drop", "bed_height")
-
-
-def seed_bed(quick):
-    """The rotating-frame bed spun up from initial velocities of seed 2 (made when missing; the
-    same folder as validation/coupled_frame_equivalence.py)."""
-    folder = os.path.join(pr.ROOT, "cases", "rfb-dem", "run", "reduced-rotating-seed2" + ("-quick" if quick else ""))
-    if not os.path.exists(os.path.join(folder, "bed_spunup.restart")):
-        command = [os.path.join(pr.ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--seed", "2",
-                   "--spinup", "0.5" if quick else "2.0", "--run-dir", folder]
-        print("coupled_compare: " + " ".join(command), flush=True)
-        if subprocess.run(command).returncode != 0:
-            sys.exit(2)
-    return os.path.join(folder, "bed_spunup.restart")
 
 
 def results_cut(run, end, out):
@@ -85,11 +73,14 @@ def rfb_compare(a, b, out, tolerances=None):
 
 
 def main():
-    p = pr.parser(__doc__, end=False)
+    p = pr.parser(__doc__, end=False, seeds=True)
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of the compared runs, s")
     p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
     a = p.parse_args()
     end = pr.QUICK_END if a.quick else a.end
+    seeds = pr.seeds_of(a)
+    if len(seeds) < 2:
+        seeds = [1, 2]  # the spread needs a second bed, in quick mode too
     out = (os.path.join(pr.ROOT, "validation", "run", "paper-quick", "coupled_compare") if a.quick
            else os.path.join(pr.ROOT, "validation", "results", "coupled_compare"))
     work = os.path.join(pr.ROOT, "validation", "run", "paper-quick" if a.quick else "paper", "coupled_compare")
@@ -97,19 +88,25 @@ def main():
     rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
     options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
                "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")]
-    runs = {"rotating": rotating,
-            "seed2": pr.run_case("frames-rotating-seed2", "rfb-reduced/Allrun",
-                                 options + ["--restart", seed_bed(a.quick)], a.quick),
-            "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick),
-            "np2": pr.run_case("frames-rotating-np2", "rfb-reduced/Allrun", options + ["--np", "2"], a.quick)}
+    runs = {"rotating": rotating}
+    for k in seeds[1:]:
+        runs[f"seed{k}"] = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick, seed=k)
+    runs["lab"] = pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick)
+    runs["np2"] = pr.run_case("frames-rotating-np2", "rfb-reduced/Allrun", options + ["--np", "2"], a.quick)
     folders = {k: results_cut(v, end, os.path.join(work, k)) for k, v in runs.items()}
 
-    # the spread: seed 2 against seed 1, every metric's tolerance from it
-    _, spread = rfb_compare(folders["rotating"], folders["seed2"], os.path.join(out, "seed"))
+    # the spread: every other seed against seed 1; per metric the largest difference sets the tolerance
+    spread = {}
+    for k in seeds[1:]:
+        _, metrics = rfb_compare(folders["rotating"], folders[f"seed{k}"], os.path.join(out, f"seed{k}"))
+        for m in metrics:
+            if m["difference"] is None or m["tolerance"] is None:
+                continue
+            old = spread.get(m["name"])
+            if old is None or abs(m["difference"]) > abs(old["difference"]):
+                spread[m["name"]] = m
     tolerances = {}
-    for m in spread:
-        if m["difference"] is None or m["tolerance"] is None:
-            continue
+    for m in spread.values():
         value = max(a.factor * abs(m["difference"]), m["tolerance"])
         if math.isfinite(value):  # else (too few samples for an error estimate) rfb-compare's own "auto"
             tolerances[m["name"]] = value
@@ -127,7 +124,8 @@ def main():
     summary = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
                "date": pr.datetime.date.today().isoformat(), "end_s": end, "factor": a.factor, "quick": a.quick,
                "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
-               "seed_spread": {m["name"]: m["difference"] for m in spread}, "tolerances": tolerances,
+               "seeds": seeds, "seed_spread": {name: m["difference"] for name, m in spread.items()},
+               "tolerances": tolerances,
                "comparisons": verdicts}
     path = os.path.join(out, "summary.json")
     with open(path + ".tmp", "w") as f:

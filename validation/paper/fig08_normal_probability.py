@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Paper Fig. 8: the C_m distribution at 40 G, 2.1 u_mf at several coating times on a normal
 probability plot. Asserted at the end: no particle uncoated, and the probability plot straight
-(R^2 of C_m against the normal quantiles >= 0.99).
+(R^2 of C_m against the normal quantiles >= 0.99). Reported, to say where a tail comes from:
+the particles that were ever within 5 mm of the bag filter at a dump of the coating time (the
+fastest gas, inside the spray cone), their share of the total C_m, and R^2 without them.
 
   validation/paper/fig08_normal_probability.py [--quick] [--end 5.3]"""
+import os
 import sys
 
 import matplotlib
@@ -13,6 +16,33 @@ import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
 import paper_runs as pr  # noqa: E402
+from rfbcoating.liggghts import read_dump  # noqa: E402
+
+
+def near_filter_ids(folder):
+    """Ids of the particles within 5 mm of the bag filter at any text dump after the spray start."""
+    dt = pr.case_value(folder, "demTimeStep")
+    start = pr.case_value(folder, "coatStart", 0.0)
+    near = pr.case_value(folder, "filterRadius") + 0.005
+    dump_dir = os.path.join(folder, "VTK-particles")
+    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(dump_dir)
+                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+    ids = set()
+    for step, name in dumps:
+        if (step - dumps[0][0]) * dt - start > 0:
+            d = read_dump(os.path.join(dump_dir, name))
+            ids.update(int(i) for i in d["id"][np.hypot(d["x"], d["z"]) < near])
+    return ids
+
+
+def final_by_id(folder):
+    """(ids, C_m) of the last text dump, sorted by id."""
+    dump_dir = os.path.join(folder, "VTK-particles")
+    last = max((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(dump_dir)
+               if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)[1]
+    d = read_dump(os.path.join(dump_dir, last))
+    order = np.argsort(d["id"])
+    return d["id"][order].astype(int), d["f_spray[1]"][order]
 
 
 def main():
@@ -34,6 +64,18 @@ def main():
                      np.sum(cm_end == 0) == 0, paper="none uncoated"),
              pr.item("normal probability plot straight at the end (R^2 >= 0.99)", f"{r2[t_end]:.4f}",
                      r2[t_end] >= 0.99, paper="straight")]
+    ids, cm = final_by_id(folder)
+    held = np.isin(ids, sorted(near_filter_ids(folder)))
+    if held.any() and (~held).sum() > 2:
+        r_rest = stats.probplot(cm[~held], dist="norm")[1][2]
+        items.append(pr.item("particles ever within 5 mm of the bag filter during the coating time: count, share of "
+                             "the total C_m, R^2 at the end without them (reported)",
+                             f"{int(held.sum())} of {len(ids)}, {100 * cm[held].sum() / cm.sum():.1f} % of C_m, "
+                             f"R^2 {r_rest * r_rest:.4f}", True,
+                             note=f"their mean C_m {cm[held].mean() / cm[~held].mean():.2f}x the others'; reported"))
+    else:
+        items.append(pr.item("particles ever within 5 mm of the bag filter during the coating time (reported)",
+                             f"{int(held.sum())} of {len(ids)}", True, note="reported"))
     ax.set_xlabel("C_m (DEM steps in the zone)"); ax.set_ylabel("normal quantile")
     ax.set_title("Fig. 8: RFB 40 G, 2.1 u_mf, reduced slice"); ax.legend(fontsize=8)
     fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig08.png", dpi=120)

@@ -19,6 +19,7 @@ FIGURES = [
     ("fig11", "Fig. 11: mean circulation time against G", "fig11_circulation_G.py"),
     ("fig13", "Fig. 13: FB against RFB (10 G, 1.8 u_mf)", "fig13_fb_against_rfb.py"),
     ("slice_against_full", "The whole vessel against the reduced slice (10 G, 1.8 u_mf): the headline case", "slice_against_full.py"),
+    ("cone_height", "The spray cone's height against the circulation time (10 G, 1.8 u_mf)", "cone_height.py"),
 ]
 
 
@@ -59,8 +60,8 @@ def main():
     if os.path.exists(frames):
         r = json.load(open(frames))
         lines += [f"`{r['command']}` at commit {r['commit']}, {r['date']}; window {r['window_s']} s; a statistic holds "
-                  f"when the frames differ by at most {r['factor']:g}x what two rotating-frame beds of different "
-                  "seeds differ by.", "", "| statistic | values | holds |", "|---|---|---|"]
+                  f"when the frames differ by at most {r['factor']:g}x the largest difference between the rotating-frame "
+                  f"beds of seeds {', '.join(str(k) for k in r.get('seeds', [1, 2])[1:])} and seed 1.", "", "| statistic | values | holds |", "|---|---|---|"]
         lines += [f"| {it['item']} | {it['value']} | {'yes' if it['pass'] else '**no**'} |" for it in r["items"]]
         held = sum(1 for it in r["items"] if it["pass"])
         summary.append(("Coupled lab against rotating frame", f"{held} of {len(r['items'])} items hold"))

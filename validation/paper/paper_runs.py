@@ -8,8 +8,10 @@ driver writes it last) and its options file matches; a run started with the same
 stopped is continued from its last checkpoint (--resume, docs/checkpoints.md), else it is run
 again from the start."""
 import argparse
+import contextlib
 import csv
 import datetime
+import fcntl
 import json
 import math
 import os
@@ -20,6 +22,8 @@ import sys
 import numpy as np
 
 from rfbcoating import checkpoint, runs
+from rfbcoating.bed_load import turning_load
+from rfbcoating.trends import falls  # noqa: F401 (the figure scripts' pr.falls)
 from rfbcoating.liggghts import read_dump
 from rfbcoating.openfoam import coupling_value, read_field
 
@@ -38,9 +42,28 @@ def run_folder(name, quick):
     return os.path.join(ROOT, "validation", "run", "paper-quick" if quick else "paper", name)
 
 
+@contextlib.contextmanager
+def locked(path):
+    """Hold an exclusive lock on the file `path` (made when missing): two figure scripts run side by
+    side wait for each other's run or bed instead of writing into the same folder."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
 def run_case(name, driver, options, quick):
     """Run `driver` (path under cases/) with `options` into the run folder `name`, unless a
-    complete run with the same options is there. Returns the folder."""
+    complete run with the same options is there. Returns the folder. A script that wants a run
+    another script is making waits for it (a lock beside the folder)."""
+    with locked(run_folder(name, quick) + ".lock"):
+        return _run_case(name, driver, options, quick)
+
+
+def _run_case(name, driver, options, quick):
     folder = run_folder(name, quick)
     stamp = os.path.join(folder, "paper_run_options.json")
     if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp):
@@ -93,9 +116,62 @@ def stop_run(process, folder):
     process.wait()
 
 
-def rfb(name, G, multiple, end, quick, full=False, extra=()):
+def rfb(name, G, multiple, end, quick, full=False, extra=(), seed=1):
+    """A coupled RFB run at G, u0 = multiple x u_mf. seed 1 starts from the driver's default bed;
+    seed k > 1 from a bed spun up from initial velocities of seed k (seed_bed, made when missing),
+    with the spray cone of the default bed, so that only the bed's realisation differs (the folder
+    name gets -seed<k>)."""
     options = ["--G", repr(G), "--umf-multiple", repr(multiple), "--end", repr(QUICK_END if quick else end)]
+    if seed != 1:
+        if full:
+            raise ValueError("seeds other than 1 are for the reduced slice")
+        name += f"-seed{seed}"
+        options += ["--restart", seed_bed(G, seed, quick), "--cone-height", default_cone_height(G)]
     return run_case(name, "rfb-paper/Allrun" if full else "rfb-reduced/Allrun", options + list(extra), quick)
+
+
+def bed_folder(G, seed=1, quick=False):
+    """cases/rfb-dem/run/reduced-rotating[-G<G>][-seed<k>[-quick]]: the spun-up reduced beds (seed 1:
+    the driver's default bed, the same in quick mode)."""
+    name = "reduced-rotating" + ("" if G == 10 else "-G%g" % G)
+    if seed != 1:
+        name += f"-seed{seed}" + ("-quick" if quick else "")
+    return os.path.join(ROOT, "cases", "rfb-dem", "run", name)
+
+
+def seed_bed(G, seed, quick):
+    """The restart of the reduced rotating-frame bed at G spun up from initial velocities of `seed`
+    (cases/rfb-dem/Allrun --seed; 2 s of spin-up as the default bed, 0.5 s in quick mode), made
+    when missing."""
+    folder = bed_folder(G, seed, quick)
+    restart = os.path.join(folder, "bed_spunup.restart")
+    with locked(folder + ".lock"):
+        if not os.path.exists(restart):
+            command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--G", "%g" % G,
+                       "--seed", str(seed), "--spinup", "0.5" if quick else "2.0", "--run-dir", folder]
+            print("paper: " + " ".join(command), flush=True)
+            if subprocess.run(command).returncode != 0:
+                sys.exit(f"paper: the spin-up of the seed-{seed} bed at {G:g} G failed: see {folder}")
+    return restart
+
+
+def default_cone_height(G):
+    """The spray cone height the driver gives a run from the default bed at G (its packed inner
+    radius, the measure of cases/common/run_rfb_coupled.sh), as text; the bed is spun up when
+    missing."""
+    from rfbcoating.bed import analyse_bed
+    folder = bed_folder(G)
+    dump = os.path.join(folder, "bed_spunup.dump")
+    with locked(folder + ".lock"):
+        if not os.path.exists(dump):
+            command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--G", "%g" % G,
+                       "--run-dir", folder]
+            print("paper: " + " ".join(command), flush=True)
+            if subprocess.run(command).returncode != 0:
+                sys.exit(f"paper: the spin-up of the default bed at {G:g} G failed: see {folder}")
+    depth = float(dict(line.strip().split("=", 1) for line in open(os.path.join(folder, "run_info.txt"))
+                       if "=" in line)["depth"])
+    return "%.4f" % analyse_bed(dump, depth, 0.06, 0.001)["r_in"]
 
 
 def fb(quick):
@@ -177,8 +253,16 @@ def operating_point(folder, t_from=0.5):
              and os.path.exists(os.path.join(folder, d, "voidage"))]
     share = [sum(1 for k in bed if e[k] > 0.8) / len(bed)
              for e in (read_field(os.path.join(folder, d, "voidage"), len(centres)) for d in times)]
-    return {"drop_over_weight": float(dp[t >= t_from].mean() / weight), "near_filter_max": max(near),
-            "bubble_share": float(np.mean(share)) if share else math.nan}
+    drop = float(dp[t >= t_from].mean())
+    # the bed turns faster than the vessel, and its load with it (rfbcoating.bed_load,
+    # docs/verification-coupling.md): the same drop against the load of the bed as it turns
+    load = turning_load(folder, runs.read_coupled_case(folder), omega, t_from)
+    note = ("" if load is None else
+            f"against the load of the bed as it turns ({load['full']:.0f} Pa, the bed {load['slip']:+.3f} m/s "
+            f"ahead of the vessel): {drop / load['full']:.3f}")
+    return {"drop_over_weight": drop / weight, "near_filter_max": max(near),
+            "bubble_share": float(np.mean(share)) if share else math.nan, "turning_note": note,
+            "drop_over_turning_load": drop / load["full"] if load else math.nan}
 
 
 def git_commit():
@@ -234,18 +318,41 @@ def write_result(figure, items, rows, header, quick, argv, runs):
 RFB_END = 5.3  # s: the RFB runs of the figures, 5 s of coating from 0.3 s
 
 
-def parser(doc, end=True):
-    """The figure scripts' command line: --quick, --piece-minutes, and --end (the RFB runs' length)
-    unless end=False."""
+SEEDS = 3  # beds per operating point of the figures whose trends are asserted against the seed spread
+
+
+def parser(doc, end=True, seeds=False):
+    """The figure scripts' command line: --quick, --piece-minutes, --end (the RFB runs' length)
+    unless end=False, and --seeds when seeds=True (default SEEDS, 1 in quick mode)."""
     p = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true",
                    help=f"runs of {QUICK_END} s into validation/run/paper-quick/: checks the pipeline, asserts nothing")
     if end:
         p.add_argument("--end", type=float, default=RFB_END, help="simulated time of the RFB runs, s (spray on at 0.3 s)")
+    if seeds:
+        p.add_argument("--seeds", type=_positive_int, default=None, metavar="N",
+                       help=f"beds per operating point, seeds 1..N of the initial velocities (default {SEEDS}; "
+                            "1 with --quick): the trends are asserted against their spread")
     p.add_argument("--piece-minutes", type=float, action=_PieceMinutes, metavar="M",
                    help="stop a run after M minutes of wall time (exit 3): running the script again continues it "
                         "from its last checkpoint, so the set is made in pieces that fit a sitting (default: no limit)")
     return p
+
+
+def _positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 1, got '{text}'")
+    return value
+
+
+def seeds_of(args):
+    """The seeds 1..N a figure runs (--seeds; SEEDS, or 1 with --quick)."""
+    n = args.seeds if args.seeds is not None else (1 if args.quick else SEEDS)
+    return list(range(1, n + 1))
 
 
 PIECE_SECONDS = None  # wall-time limit of one driver call (--piece-minutes), None: none
