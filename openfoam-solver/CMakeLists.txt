@@ -123,7 +123,8 @@ add_test(NAME rfb_driver_presets_set_the_numerics_and_report_them
 set_tests_properties(rfb_driver_presets_set_the_numerics_and_report_them PROPERTIES LABELS integration TIMEOUT 900)
 
 # --coating flux|shadow of the RFB driver: the model in the case and the DEM log, the spray's mass
-# balance in coating.csv, C_m in kg in the results (tests/tools/coating_model_run.py).
+# balance in coating.csv, C_m in kg in the results; --spray-zone vessel: the cone left in the frame,
+# fewer entries than the lab-fixed cone (tests/tools/coating_model_run.py).
 add_test(NAME rfb_driver_coating_models_keep_the_mass_balance
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coating_model_run.py)
 set_tests_properties(rfb_driver_coating_models_keep_the_mass_balance PROPERTIES LABELS integration TIMEOUT 900)

@@ -29,6 +29,11 @@ Usage: Allrun [options]
   --cone-height H    spray cone height in m (default: the packed inner bed radius, measured on the
                      spun-up bed the run starts from)
   --half-angle DEG   spray cone half-angle in degrees (default 30)
+  --spray-zone lab|vessel  where the cone is at rest: lab (default: the paper's stationary nozzle on
+                     the bag filter; the bed turns through it) or vessel (it turns with the vessel:
+                     a particle enters it only by moving relative to the vessel; rotating frame
+                     only; a study of what the paper's circulation time measures,
+                     validation/paper/cone_height.py)
   --np N             MPI ranks (default 1; the launcher is \$RFB_MPIEXEC, default mpirun)
   --model A|B        gas model (default A, the paper's)
   --inviscid         the paper's inviscid gas (default: viscous, laminar air)
@@ -71,7 +76,7 @@ $PRESETS_USAGE
 USAGE
 }
 
-coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -83,6 +88,7 @@ while [[ $# -gt 0 ]]; do
         --coat-start) need "$@"; coatStart="$2"; shift 2 ;;
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
+        --spray-zone) need "$@"; sprayZone="$2"; shift 2 ;;
         --track-seed) need "$@"; trackSeed="$2"; shift 2 ;;
         --coating) need "$@"; coating="$2"; shift 2 ;;
         --swirl) need "$@"; swirl="$2"; shift 2 ;;
@@ -127,6 +133,9 @@ positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90
 [[ "$filterWall" == lab || "$filterWall" == frame ]] || die "--filter-wall must be lab or frame, got '$filterWall'"
 [[ "$filterWall" == frame && "$frame" == lab ]] && die "--filter-wall frame (turning with the vessel) needs --frame rotating"
 filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
+[[ "$sprayZone" == lab || "$sprayZone" == vessel ]] || die "--spray-zone must be lab or vessel, got '$sprayZone'"
+[[ "$sprayZone" == vessel && "$frame" == lab ]] && die "--spray-zone vessel (a cone turning with the vessel) needs --frame rotating"
+sprayZoneTurns=0; [[ "$sprayZone" == vessel ]] && sprayZoneTurns=1
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 case "$coating" in  # fix spray/coating's model keyword; the unit of C_m in the results' manifest
     residence) coatingModel="residence"; cmUnit="DEM steps in the spray zone (fix spray/coating model residence)" ;;
@@ -228,7 +237,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|" "$1"
+        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"
@@ -256,7 +265,7 @@ fi
 
 echo "Allrun: $variant RFB, $frame frame, G = $G (omega $omega rad/s), u0 = $u0 m/s = $multiple u_mf, model $model," \
      "viscous $viscous, voidage $voidage, $end s, np $np -> $runDir"
-echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, spray on at t = $coatStart s"
+echo "Allrun: spray cone height $coneHeight m, half-angle $halfAngle deg, at rest in the $sprayZone, spray on at t = $coatStart s"
 start=$(date +%s)
 run_cfd_dem_foam "$runDir" "$np" "$([[ "$resume" == 1 ]] && echo resume)"
 echo "Allrun: cfdDemFoam took $(( $(date +%s) - start )) s"

@@ -11,7 +11,10 @@ vessel periods), Cv at the end, the share of the bed in the zone, and the fluidi
 radius (10th percentile of the particle centres' radii over the coating time) for comparison.
 It asserts one trend that does not depend on any tuning: the circulation time (paper's
 estimator) grows as the cone shortens. The height at which it would meet the paper's 0.68 s is
-reported (interpolated), not used anywhere.
+reported (interpolated), not used anywhere. One more run keeps the default cone at rest in the
+rotating frame, turning with the vessel (`--spray-zone vessel`): a particle then enters it only by
+moving relative to the vessel, so its circulation time measures the mixing, not the rotation;
+reported beside the paper's value.
 
   validation/paper/cone_height.py [--quick] [--end 2.3] [--heights 0.046,0.044,0.042,0.040,0.038]
 
@@ -95,6 +98,13 @@ def main():
         rows.append([f"{h:.4f}", f"{exact:.5g}", f"{paper['mean_s']:.5g}", f"{paper['median_s']:.5g}",
                      f"{paper['mean_s'] / paper['period_s']:.4g}", f"{data['Cv'][-1]:.5g}",
                      f"{data['uncoatedFraction'][-1]:.5g}", f"{in_zone:.5g}", f"{r10:.5g}"])
+    vessel = pr.rfb(f"cone-h{default_height:g}-vessel", 10, 1.8, a.end, a.quick,
+                    extra=["--cone-height", repr(default_height), "--spray-zone", "vessel"])
+    v_exact, v_paper = pr.circulation_times(vessel)
+    v_data, _ = pr.coating(vessel)
+    rows.append([f"{default_height:.4f} vessel", f"{v_exact:.5g}", f"{v_paper['mean_s']:.5g}",
+                 f"{v_paper['median_s']:.5g}", f"{v_paper['mean_s'] / v_paper['period_s']:.4g}",
+                 f"{v_data['Cv'][-1]:.5g}", f"{v_data['uncoatedFraction'][-1]:.5g}", "", ""])
     hs = np.array([t["h"] for t in table]); circ = np.array([t["paper"] for t in table])
     grows = all(circ[k + 1] > circ[k] for k in range(len(circ) - 1))  # heights descending
     target = pr.PAPER_CIRCULATION["RFB 10 G"]
@@ -117,23 +127,32 @@ def main():
                      f"{np.mean([t['r10'] for t in table]) * 1e3:.1f} mm against {default_height * 1e3:.1f} mm", True,
                      note="reported"),
              pr.item("cone height at which the paper's estimator meets the paper's 0.68 s (interpolated; reported, "
-                     "not used)", meet, True, paper=target, note="reported")]
+                     "not used)", meet, True, paper=target, note="reported"),
+             pr.item(f"the default cone ({default_height * 1e3:g} mm) turning with the vessel: circulation time, paper's "
+                     "estimator / exact per-step; Cv and never coated at the end (reported)",
+                     f"{v_paper['mean_s']:.3f} s ({v_paper['mean_s'] / v_paper['period_s']:.2f} periods; "
+                     f"{v_paper['intervals']} intervals) / {v_exact:.3f} s; Cv {v_data['Cv'][-1]:.3f}, "
+                     f"{100 * v_data['uncoatedFraction'][-1]:.2f} %", True, paper=target,
+                     note="the zone at rest in the lab is the paper's; reported")]
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(10, 4))
     ax.plot(hs * 1e3, circ, "o-", label="paper's estimator")
     ax.plot(hs * 1e3, [t["exact"] for t in table], "s:", label="exact per-step")
     ax.axhline(target, color="k", ls="--", lw=0.8, label=f"paper, 10 G: {target} s")
+    ax.plot([default_height * 1e3], [v_paper["mean_s"]], "r^", label="cone turning with the vessel")
     ax.axvline(np.mean([t["r10"] for t in table]) * 1e3, color="gray", lw=0.8, label="fluidized inner radius (p10)")
     ax.set_xlabel("cone height (mm)"); ax.set_ylabel("mean circulation time (s)"); ax.set_yscale("log")
     ax.set_title("RFB 10 G, 1.8 u_mf: spray cone height"); ax.legend(fontsize=8)
     for t in table:
         data, spray_on = pr.coating(runs[t["h"]])
         ax2.plot(data["time"] - spray_on, data["Cv"], label=f"{t['h'] * 1e3:g} mm")
+    data, spray_on = pr.coating(vessel)
+    ax2.plot(data["time"] - spray_on, data["Cv"], "r--", label=f"{default_height * 1e3:g} mm, turning")
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv"); ax2.set_yscale("log"); ax2.legend(fontsize=8)
     fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/cone_height.png", dpi=120)
     sys.exit(pr.write_result("cone_height", items, rows,
                              ["cone_height_m", "exact_mean_s", "paper_mean_s", "paper_median_s", "paper_over_period", "cv",
                               "never_coated", "share_in_zone", "inner_radius_p10_m"],
-                             a.quick, sys.argv, {f"{h:g}": f for h, f in runs.items()}))
+                             a.quick, sys.argv, {**{f"{h:g}": f for h, f in runs.items()}, "vessel": vessel}))
 
 
 if __name__ == "__main__":
