@@ -16,9 +16,11 @@ of Cv(t) that validation/work_precision.py measured over three seeds (a single r
 is one draw; the fits' covariance knows nothing of that). A of the fit is compared with A from the tracked
 particles' passes (rfbcoating.circulation), the renewal theory's own value.
 
-Default check: the committed 5 s run of Fig. 9 at 1.8 u_mf (validation/results/paper/fig09.csv)
-predicted from (a) its own first 1.5 s of coating and (b) an independent run of the same case made
-here (cases/rfb-reduced, 1.8 s, made when missing). Asserted: Cv at 5 s within 10 % of the long
+Default check: the committed 5 s run of Fig. 9 at 1.8 u_mf (validation/results/paper/fig09.csv,
+seed 1) predicted from (a) its own first 1.5 s of coating and (b) an independent run of the same
+case made here (cases/rfb-reduced, 1.8 s, made when missing) from another bed, seed 2 of the
+figures' beds (validation/paper/paper_runs.seed_bed), with the same spray cone: a run from the
+same bed would repeat the long run's first 1.8 s to the bit. Asserted: Cv at 5 s within 10 % of the long
 run's, for (b). Results: validation/results/cv_prediction/ (CSV, JSON with the command, commit and
 date, PNG).
 
@@ -45,7 +47,7 @@ from rfbcoating import circulation, results  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
 LONG = os.path.join(ROOT, "validation", "results", "paper", "fig09.csv")
-SHORT_RUN = os.path.join(ROOT, "validation", "run", "cv-prediction", "rfb-G10-1.8umf-1.8s")
+SHORT_RUN = os.path.join(ROOT, "validation", "run", "cv-prediction", "rfb-G10-1.8umf-1.8s-seed2")
 WINDOWS = (0.3, 0.5, 0.75)  # s of coating: where the fits start
 SPACING = 0.05  # s between the fitted samples
 TOLERANCE = 0.10  # relative, Cv at the end of the long run
@@ -64,10 +66,14 @@ def long_series():
 
 
 def short_run(folder):
-    """(coating time, Cv) of a coupled run's results, made when missing (the driver's defaults)."""
+    """(coating time, Cv) of a coupled run's results, made when missing (the driver's defaults from the
+    seed-2 bed with the default bed's cone)."""
     if not os.path.exists(os.path.join(folder, "summary.txt")):
-        print(f"cv_prediction: making the short run {folder} (cases/rfb-reduced, 1.8 s)", flush=True)
-        r = subprocess.run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--end", "1.8", "--run-dir", folder],
+        from paper import paper_runs as pr
+        print(f"cv_prediction: making the short run {folder} (cases/rfb-reduced, 1.8 s, seed-2 bed)", flush=True)
+        r = subprocess.run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--end", "1.8",
+                            "--restart", pr.seed_bed(10, 2, False), "--cone-height", pr.default_cone_height(10),
+                            "--run-dir", folder],
                            stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         if r.returncode != 0:
             sys.exit(f"cv_prediction.py: the short run failed (exit {r.returncode}): see {folder}")

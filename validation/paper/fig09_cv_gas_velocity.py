@@ -3,7 +3,7 @@
 and 2.1 u_mf; 1.5 is added). Asserted: Cv falls with time in each run, and with gas velocity at
 the end (Cv(1.5) > Cv(1.8) > Cv(2.1)) by more than twice the standard error of the seed means
 (--seeds beds per velocity, default 3; paper_runs.falls), and at each velocity the bed stays off
-the bag filter (under 1 % of the particles within 5 mm of it at every dump, seed 1). Renewal theory: Cv^2 t tends to a
+the bag filter (under 1 % of the particles within 5 mm of it at every dump, in every seed). Renewal theory: Cv^2 t tends to a
 constant (plotted). Reduced slice, 5 s of coating time (about 30 circulations per particle).
 
   validation/paper/fig09_cv_gas_velocity.py [--quick] [--end 5.3] [--seeds 3]"""
@@ -45,13 +45,17 @@ def main():
     value, holds, note = pr.falls([f"{m} u_mf" for m in MULTIPLES], [[final[m, k] for k in seeds] for m in MULTIPLES])
     items.append(pr.item("Cv at the end falls with gas velocity (1.5 > 1.8 > 2.1 u_mf)", value, holds,
                          paper="Cv(1.8) > Cv(2.1)", note=note))
-    # the operating point of each velocity (seed 1), as Fig. 10 checks each G: a bed blown onto the
-    # bag filter is held there in the spray cone, and its C_m grows without bound (Fig. 8)
+    # the operating point of each velocity in every seed, as Fig. 10 checks each G: a bed blown onto
+    # the bag filter is held there in the spray cone, and its C_m grows without bound (Fig. 8)
     for m in MULTIPLES:
-        op = pr.operating_point(runs[m, 1])
+        ops = [pr.operating_point(runs[m, k]) for k in seeds]
+        near = [op["near_filter_max"] for op in ops]
         items.append(pr.item(f"operating point 10 G, {m} u_mf: particles within 5 mm of the filter below 1 % at every dump",
-                             f"at most {100 * op['near_filter_max']:.2f} %", op["near_filter_max"] < 0.01,
-                             note=f"drop / weight {op['drop_over_weight']:.3f}; {op['turning_note']}"))
+                             f"at most {100 * max(near):.2f} %" + (" (seeds: " + ", ".join(f"{100 * v:.2f} %" for v in near) + ")"
+                                                                    if len(seeds) > 1 else ""),
+                             max(near) < 0.01,
+                             note="drop / weight " + ", ".join(f"{op['drop_over_weight']:.3f}" for op in ops)
+                                  + f"; seed 1 {ops[0]['turning_note']}"))
     ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)"); ax.set_yscale("log")
     ax.set_title("Fig. 9: RFB 10 G, reduced slice" + (f" ({len(seeds)} seeds)" if len(seeds) > 1 else "")); ax.legend()
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv^2 t (s)"); ax2.set_title("renewal check: tends to a constant")
