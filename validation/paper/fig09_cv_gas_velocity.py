@@ -2,7 +2,7 @@
 """Paper Fig. 9: Cv(t) of the coating mass at 10 G for three gas velocities (the paper names 1.8
 and 2.1 u_mf; 1.5 is added). Asserted: Cv falls with time in each run, and with gas velocity at
 the end (Cv(1.5) > Cv(1.8) > Cv(2.1)) by more than twice the standard error of the seed means
-(--seeds beds per velocity, default 3; paper_runs.falls), and at each velocity the bed stays off
+(--seeds beds per velocity, default 3; rfbcoating.trends.falls), and at each velocity the bed stays off
 the bag filter (under 1 % of the particles within 5 mm of it at every dump, in every seed). Renewal theory: Cv^2 t tends to a
 constant (plotted). Reduced slice, 5 s of coating time (about 30 circulations per particle).
 

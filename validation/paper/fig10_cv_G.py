@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Paper Fig. 10: Cv(t) at 1.8 u_mf for 10, 20 and 40 G, each from --seeds beds (default 3).
 Asserted: Cv at the end falls with G by more than twice the standard error of the seed means
-(paper_runs.falls), and at each G the operating point of the seed-1 run is a bubbling annular bed
+(rfbcoating.trends.falls), and at each G the operating point of the seed-1 run is a bubbling annular bed
 (drop 0.9-1.3x the weight, under 1 % of the particles within 5 mm of the filter, bubble cells in
 the bed region). Also fig11 (mean circulation time against G) reads these runs.
 

@@ -144,15 +144,21 @@ def seed_bed(G, seed, quick):
     (cases/rfb-dem/Allrun --seed; 2 s of spin-up as the default bed, 0.5 s in quick mode), made
     when missing."""
     folder = bed_folder(G, seed, quick)
-    restart = os.path.join(folder, "bed_spunup.restart")
+    spun_up(folder, G, ["--seed", str(seed), "--spinup", "0.5" if quick else "2.0"], f"the seed-{seed} bed")
+    return os.path.join(folder, "bed_spunup.restart")
+
+
+def spun_up(folder, G, options, what):
+    """Spin the reduced rotating-frame bed at G up into `folder` (cases/rfb-dem/Allrun --coat 0 with
+    `options`) unless its restart is there; under the folder's lock, the one the coupled drivers
+    take for their default beds."""
     with locked(folder + ".lock"):
-        if not os.path.exists(restart):
-            command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--G", "%g" % G,
-                       "--seed", str(seed), "--spinup", "0.5" if quick else "2.0", "--run-dir", folder]
+        if not os.path.exists(os.path.join(folder, "bed_spunup.restart")):
+            command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--G", "%g" % G] + options + \
+                      ["--run-dir", folder]
             print("paper: " + " ".join(command), flush=True)
             if subprocess.run(command).returncode != 0:
-                sys.exit(f"paper: the spin-up of the seed-{seed} bed at {G:g} G failed: see {folder}")
-    return restart
+                sys.exit(f"paper: the spin-up of {what} at {G:g} G failed: see {folder}")
 
 
 def default_cone_height(G):
@@ -161,14 +167,8 @@ def default_cone_height(G):
     missing."""
     from rfbcoating.bed import analyse_bed
     folder = bed_folder(G)
+    spun_up(folder, G, [], "the default bed")
     dump = os.path.join(folder, "bed_spunup.dump")
-    with locked(folder + ".lock"):
-        if not os.path.exists(dump):
-            command = [os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--coat", "0", "--G", "%g" % G,
-                       "--run-dir", folder]
-            print("paper: " + " ".join(command), flush=True)
-            if subprocess.run(command).returncode != 0:
-                sys.exit(f"paper: the spin-up of the default bed at {G:g} G failed: see {folder}")
     depth = float(dict(line.strip().split("=", 1) for line in open(os.path.join(folder, "run_info.txt"))
                        if "=" in line)["depth"])
     return "%.4f" % analyse_bed(dump, depth, 0.06, 0.001)["r_in"]
@@ -261,8 +261,7 @@ def operating_point(folder, t_from=0.5):
             f"against the load of the bed as it turns ({load['full']:.0f} Pa, the bed {load['slip']:+.3f} m/s "
             f"ahead of the vessel): {drop / load['full']:.3f}")
     return {"drop_over_weight": drop / weight, "near_filter_max": max(near),
-            "bubble_share": float(np.mean(share)) if share else math.nan, "turning_note": note,
-            "drop_over_turning_load": drop / load["full"] if load else math.nan}
+            "bubble_share": float(np.mean(share)) if share else math.nan, "turning_note": note}
 
 
 def git_commit():
