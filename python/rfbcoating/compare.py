@@ -97,10 +97,13 @@ def read_tolerances(path):
 
 
 def held(tolerances, key, auto_value, difference):
-    """(tolerance, passed, how) of a difference against tolerances[key], "auto" -> auto_value."""
+    """(tolerance, passed, how) of a difference against tolerances[key], "auto" -> auto_value. A
+    difference equal to the tolerance up to round-off holds: a median of time samples moves in
+    whole sampling steps, and a tolerance of one step, made from other sums of the same steps,
+    differs from a one-step difference in the last digits (relative slack 1e-9)."""
     value = tolerances[key]
     tolerance, how = (auto_value, "auto") if value == "auto" else (float(value), "given")
-    return tolerance, bool(difference <= tolerance + 1e-15), how
+    return tolerance, bool(difference <= tolerance * (1.0 + 1e-9) + 1e-15), how
 
 
 # ---------------------------------------------------------------------------------- statistics

@@ -2,7 +2,8 @@
 """rfb-compare (the build's bin/rfb-compare, else python3 -m rfbcoating.compare) on synthetic
 result sets: a set against itself differs by 0 everywhere and exits 0; against a copy with Cv
 scaled by 1.1 it reports 10 % and fails a 5 % tolerance (exit 1); each bad input exits 2 with a
-message naming the file and the column or key, and no traceback.
+message naming the file and the column or key, and no traceback; a difference equal to its
+tolerance up to round-off holds.
 
   test_compare.py [--compare PATH-TO-rfb-compare]"""
 import argparse
@@ -22,6 +23,17 @@ COMMAND = [sys.executable, "-m", "rfbcoating.compare"]
 def run(*args):
     p = subprocess.run(COMMAND + list(args), capture_output=True, text=True)
     return p.returncode, p.stdout, p.stderr
+
+
+class Held(unittest.TestCase):
+    def test_a_difference_equal_to_the_tolerance_up_to_round_off_holds(self):
+        from rfbcoating.compare import held
+        # one 1.5 ms step of a 0.108 s median, as two different sums give it
+        step_down, step_up = 1.0 - (0.1080000000000001 - 0.0015) / 0.1080000000000001, 0.0015 / 0.108
+        self.assertNotEqual(step_down, step_up)
+        self.assertTrue(held({"m": step_up}, "m", 0.0, step_down)[1])
+        self.assertFalse(held({"m": step_up}, "m", 0.0, step_up * 1.001)[1])
+        self.assertEqual(held({"m": "auto"}, "m", 0.25, 0.1), (0.25, True, "auto"))
 
 
 class Compare(unittest.TestCase):
