@@ -22,7 +22,6 @@ Each height is a run cone-h<height> (2 s of coating by default; with --end 5.3 t
 height's run is the seed-1 10 G run of fig10_cv_G.py, reused when complete). Writes cone_height.{csv,json,png} into
 validation/results/paper/ (quick mode: validation/run/paper-quick/)."""
 import argparse
-import os
 import sys
 
 import matplotlib
@@ -31,7 +30,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import paper_runs as pr  # noqa: E402
-from rfbcoating.liggghts import read_dump  # noqa: E402
 
 
 END = 2.3  # s: 2 s of coating
@@ -53,16 +51,8 @@ def heights_arg(text):
 def fluidized_bed(folder):
     """(10th percentile of the particle centres' radii, mean over the dumps after the spray start;
     the number of particles)."""
-    spray = pr.case_value(folder, "coatStart", 0.0)
-    dt = pr.case_value(folder, "demTimeStep")
-    dump_dir = os.path.join(folder, "VTK-particles")
-    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(dump_dir)
-                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
     values, count = [], 0
-    for step, name in dumps:
-        if (step - dumps[0][0]) * dt < spray:
-            continue
-        d = read_dump(os.path.join(dump_dir, name))
+    for _, d in pr.coating_dumps(folder):
         values.append(float(np.percentile(np.hypot(d["x"], d["z"]), 10)))
         count = len(d["x"])
     return (float(np.mean(values)) if values else float("nan")), count

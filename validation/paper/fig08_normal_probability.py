@@ -6,7 +6,6 @@ the particles that were ever within 5 mm of the bag filter at a dump of the coat
 fastest gas, inside the spray cone), their share of the total C_m, and R^2 without them.
 
   validation/paper/fig08_normal_probability.py [--quick] [--end 5.3]"""
-import os
 import sys
 
 import matplotlib
@@ -21,26 +20,16 @@ from rfbcoating.liggghts import read_dump  # noqa: E402
 
 def near_filter_ids(folder):
     """Ids of the particles within 5 mm of the bag filter at any text dump after the spray start."""
-    dt = pr.case_value(folder, "demTimeStep")
-    start = pr.case_value(folder, "coatStart", 0.0)
     near = pr.case_value(folder, "filterRadius") + 0.005
-    dump_dir = os.path.join(folder, "VTK-particles")
-    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(dump_dir)
-                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
     ids = set()
-    for step, name in dumps:
-        if (step - dumps[0][0]) * dt - start > 0:
-            d = read_dump(os.path.join(dump_dir, name))
-            ids.update(int(i) for i in d["id"][np.hypot(d["x"], d["z"]) < near])
+    for _, d in pr.coating_dumps(folder):
+        ids.update(int(i) for i in d["id"][np.hypot(d["x"], d["z"]) < near])
     return ids
 
 
 def final_by_id(folder):
     """(ids, C_m) of the last text dump, sorted by id."""
-    dump_dir = os.path.join(folder, "VTK-particles")
-    last = max((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(dump_dir)
-               if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)[1]
-    d = read_dump(os.path.join(dump_dir, last))
+    d = read_dump(pr.text_dumps(folder)[-1][1])
     order = np.argsort(d["id"])
     return d["id"][order].astype(int), d["f_spray[1]"][order]
 

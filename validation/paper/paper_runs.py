@@ -217,18 +217,28 @@ def circulation_times(folder):
     return runs.circulation_times(folder)
 
 
-def coating_snapshots(folder):
-    """(time since the spray start, C_m per particle) of every text dump of the run."""
+def text_dumps(folder):
+    """[(DEM step, path)] of the run's text particle dumps (VTK-particles/particles_<step>.txt), in
+    step order, without the final one."""
+    d = os.path.join(folder, "VTK-particles")
+    return sorted((int(f.split("_")[1].split(".")[0]), os.path.join(d, f)) for f in os.listdir(d)
+                  if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
+
+
+def coating_dumps(folder):
+    """(time since the spray start, the dump's columns) of every text dump after the spray start."""
     dt = case_value(folder, "demTimeStep")
     start = case_value(folder, "coatStart", 0.0)  # the first dump is the coupled run's start
-    dumps = sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
-                   if f.startswith("particles_") and f.endswith(".txt") and "final" not in f)
-    out = []
-    for step, name in dumps:
+    dumps = text_dumps(folder)
+    for step, path in dumps:
         t = (step - dumps[0][0]) * dt - start
         if t > 0:
-            out.append((t, read_dump(os.path.join(folder, "VTK-particles", name))["f_spray[1]"]))
-    return out
+            yield t, read_dump(path)
+
+
+def coating_snapshots(folder):
+    """(time since the spray start, C_m per particle) of every text dump of the run."""
+    return [(t, d["f_spray[1]"]) for t, d in coating_dumps(folder)]
 
 
 def operating_point(folder, t_from=0.5):
@@ -243,9 +253,8 @@ def operating_point(folder, t_from=0.5):
     t = np.array([float(r[0]) for r in rows]); dp = np.array([float(r[1]) for r in rows])
     near = []
     filter_radius = case_value(folder, "filterRadius")
-    for step, name in sorted((int(f.split("_")[1].split(".")[0]), f) for f in os.listdir(os.path.join(folder, "VTK-particles"))
-                             if f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
-        d = read_dump(os.path.join(folder, "VTK-particles", name))
+    for _, path in text_dumps(folder):
+        d = read_dump(path)
         near.append(float(np.mean(np.hypot(d["x"], d["z"]) < filter_radius + 0.005)))
     centres = read_field(os.path.join(folder, "0", "C"))
     bed = [k for k, c in enumerate(centres) if math.hypot(c[0], c[2]) > 0.048]
