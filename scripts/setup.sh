@@ -12,7 +12,7 @@ python3 python3-numpy python3-scipy python3-matplotlib openfoam libopenfoam dpkg
 # RFB_VALIDATION=1: also what the validation scripts' pictures need (Figs. 6, 7, 12: VTK under a
 # virtual X display; the ParaView state file's check). Not needed to build or to run the tests.
 if [ "${RFB_VALIDATION:-0}" = 1 ]; then
-  PACKAGES="$PACKAGES python3-vtk9 xvfb paraview python3-paraview"
+  PACKAGES="$PACKAGES xvfb paraview python3-paraview"
 fi
 
 missing=""

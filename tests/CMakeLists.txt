@@ -65,7 +65,7 @@ foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_veloci
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/paper/${figure}.py --quick ${_seeds})
   set_tests_properties(paper_${figure}_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
-# the pictures need python3-vtk9 and xvfb (RFB_VALIDATION=1 scripts/setup.sh): skipped without them
+# the pictures need VTK for Python (python3-paraview or python3-vtk9) and xvfb (RFB_VALIDATION=1 scripts/setup.sh): skipped without them
 set_tests_properties(paper_fig06_07_12_pictures_quick PROPERTIES SKIP_RETURN_CODE 77)
 # The ParaView state of a run renders the view of Figs. 6/7 headless (skipped without ParaView).
 add_test(NAME paraview_state_renders_the_bed_quick

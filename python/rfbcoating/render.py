@@ -1,8 +1,13 @@
-"""Headless pictures of a coupled run from its VTK outputs, with Debian's VTK (python3-vtk9):
+"""Headless pictures of a coupled run from its VTK outputs, with Debian's VTK:
 the particles of a LIGGGHTS dump (VTK-particles/particles_<step>.vtk, `dump custom/vtk`) as
 spheres of their own radius coloured by C_m (f_spray[1]), over the gas voidage of the nearest
 written time (VTK/<case>_<index>.vtm of foamToVTK, its internal mesh) in grey, so that the
 bubbles (eps > 0.8, the paper's Ergun / Wen-Yu switch) show as light cells.
+
+VTK is taken as `vtkmodules`, which both Debian packages that carry VTK for Python ship:
+python3-paraview (ParaView 5.11's VTK, what `RFB_VALIDATION=1 scripts/setup.sh` installs) and
+python3-vtk9. The two conflict (each owns vtkmodules), and only the first runs pvbatch with
+`paraview.simple`, which the state file's test needs, so the pictures must not need the second.
 
 VTK needs an X display for its OpenGL context; on a machine without one run the caller under
 `xvfb-run -a` (Debian's xvfb). `in_virtual_display(argv)` re-runs the current script that way.
@@ -46,10 +51,10 @@ def require_vtk():
 
 def _vtk():
     try:
-        import vtk  # noqa: F401
+        import vtkmodules.all as vtk
         return vtk
     except ImportError:
-        raise RendererMissing("VTK for Python is missing: apt-get install python3-vtk9, "
+        raise RendererMissing("VTK for Python is missing: apt-get install python3-paraview (or python3-vtk9), "
                               "or RFB_VALIDATION=1 scripts/setup.sh") from None
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Paper Figs. 6, 7 and 12 are pictures: the bed in 3D (Fig. 6) and in a cross-section (Fig. 7)
 with the particles coloured by their coating mass C_m at several coating times, and the FB's
-front view (Fig. 12). Rendered headless with Debian's VTK (python3-vtk9, under xvfb-run when
+front view (Fig. 12). Rendered headless with Debian's VTK (ParaView's, python3-paraview; under xvfb-run when
 there is no display: the script re-runs itself so) from the run's VTK outputs: the particle dumps
 VTK-particles/particles_<step>.vtk (spheres of their radius, coloured by C_m) over the gas
 voidage of the nearest written time (VTK/, foamToVTK; grey, the bubbles light: eps > 0.8 is the
@@ -12,7 +12,7 @@ ParaView from cases/common/paraview/bed_state.py (File > Load State, or pvbatch)
 Asserted: bubbles are there (cells with eps > 0.8 in the settled bed region at the last time).
 Uses the runs of fig10_cv_G.py (RFB 10 G) and fig13_fb_against_rfb.py (FB), made when missing.
 
-  validation/paper/fig06_07_12_pictures.py [--quick]     (needs: apt-get install python3-vtk9 xvfb)"""
+  validation/paper/fig06_07_12_pictures.py [--quick]     (needs: apt-get install python3-paraview xvfb)"""
 import math
 import os
 import re
@@ -63,7 +63,7 @@ def panels(folder, views, out, tag, title, cone, circles, size, **camera):
     with C_m coloured on one scale (the 99th percentile of the last snapshot)."""
     snaps = snapshots(folder)
     last = render.read_particles(snaps[-1][1])
-    from vtk.util.numpy_support import vtk_to_numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
     cm_max = float(np.percentile(vtk_to_numpy(last.GetPointData().GetArray("f_spray[1]")), 99)) or 1.0
     result = []
     for k, (t, dump, angle, vtm) in enumerate(snaps):
