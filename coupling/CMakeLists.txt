@@ -1,6 +1,7 @@
 # Engine-neutral physics kernels: no OpenFOAM or LIGGGHTS header may be included here.
 add_library(rfbCoupling STATIC
   RotatingFrame.cpp
+  AxialBasis.cpp
   SprayCone.cpp
   SprayShadow.cpp
   CoatingStatistics.cpp

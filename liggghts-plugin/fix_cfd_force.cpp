@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "AxialBasis.h"
+#include "argument_parser.h"
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -20,10 +22,24 @@ constexpr double kRestartTag = 4711.0;
 }
 
 FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), property_(nullptr), restored_(false)
+    : Fix(lmp, narg, arg), property_(nullptr), restored_(false), axial_(false), axis_(), origin_(), held_(nullptr)
 {
-  if (narg != 3)
-    error->all(FLERR, "Illegal fix cfd/force command: it takes no keyword (usage: fix ID group cfd/force)");
+  rfb::ArgumentParser parser(error, "cfd/force", narg, arg, 3);
+  bool originGiven = false;
+  while (!parser.done()) {
+    const char *key = parser.keyword();
+    if (strcmp(key, "axis") == 0) {
+      axis_ = {parser.number(key, "axis Ax Ay Az"), parser.number(key, "axis Ax Ay Az"), parser.number(key, "axis Ax Ay Az")};
+      if (!(rfb::norm(axis_) > 0.0)) parser.fail(key, "has zero length");
+      axial_ = true;
+    } else if (strcmp(key, "origin") == 0) {
+      origin_ = {parser.number(key, "origin X Y Z"), parser.number(key, "origin X Y Z"), parser.number(key, "origin X Y Z")};
+      originGiven = true;
+    } else {
+      parser.fail(key, "is unknown (usage: fix ID all cfd/force [axis Ax Ay Az [origin X Y Z]])");
+    }
+  }
+  if (originGiven && !axial_) parser.fail("origin", "needs axis (it places the axis the force is held about)");
   // cfdDemFoam gives every particle its gas force and takes the reaction from all of them: a
   // group, or a second such fix, would lose momentum the gas still counts.
   if (igroup != 0)
@@ -33,6 +49,7 @@ FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg)
     error->all(FLERR, ("Illegal fix cfd/force command: fix " + std::string(other->id) +
                        " is already the cfd/force fix; only one is allowed").c_str());
   propertyId_ = std::string(id) + "_force";
+  heldId_ = std::string(id) + "_held";
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
@@ -51,6 +68,8 @@ void FixCfdForce::post_create()
   // Columns: the force the solver set (applied from the next step on), the force added at the
   // last step (in atom->f when a restart was written).
   property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, true, style);
+  // with `axis`, the set force in its particle's basis, kept in restarts for the same reason
+  if (axial_) held_ = rfb::perAtomStore(modify, heldId_, {0.0, 0.0, 0.0}, true, style);
 }
 
 int FixCfdForce::setmask() { return POST_FORCE; }
@@ -59,6 +78,23 @@ void FixCfdForce::init()
 {
   property_ = rfb::findPerAtomStore(modify, propertyId_, 6, style);
   if (!property_) error->all(FLERR, ("Fix cfd/force: its per-particle store (fix " + propertyId_ + ") was deleted").c_str());
+  if (axial_) {
+    held_ = rfb::findPerAtomStore(modify, heldId_, 3, style);
+    if (!held_) error->all(FLERR, ("Fix cfd/force: its per-particle store (fix " + heldId_ + ") was deleted").c_str());
+  }
+}
+
+void FixCfdForce::forcesSet()
+{
+  if (!axial_) return;
+  double **force = forces();
+  double **held = held_->array_atom;
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const rfb::AxialBasis basis(axis_, origin_, {x[i][0], x[i][1], x[i][2]});
+    const rfb::Vector3 c = basis.components({force[i][0], force[i][1], force[i][2]});
+    held[i][0] = c.x; held[i][1] = c.y; held[i][2] = c.z;
+  }
 }
 
 double **FixCfdForce::forces()
@@ -79,16 +115,27 @@ void FixCfdForce::setup(int)
 
 void FixCfdForce::post_force(int) { add(0); }
 
+// column 0: the force the solver set (with `axis` turned into the particle's basis where it is
+// now); column 3: the force added at the last step (the set-up after a restart).
 void FixCfdForce::add(int column)
 {
   double **force = forces();
   double **f = atom->f;
+  double **x = atom->x;
   const int *mask = atom->mask;
+  const bool turn = axial_ && column == 0;
+  double **held = turn ? held_->array_atom : nullptr;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
+      double add[3] = {force[i][column], force[i][column + 1], force[i][column + 2]};
+      if (turn) {
+        const rfb::Vector3 v = rfb::AxialBasis(axis_, origin_, {x[i][0], x[i][1], x[i][2]})
+                                   .vector({held[i][0], held[i][1], held[i][2]});
+        add[0] = v.x; add[1] = v.y; add[2] = v.z;
+      }
       for (int k = 0; k < 3; k++) {
-        f[i][k] += force[i][column + k];
-        force[i][3 + k] = force[i][column + k];
+        f[i][k] += add[k];
+        force[i][3 + k] = add[k];
       }
     }
 }

@@ -129,6 +129,20 @@ add_test(NAME rfb_driver_coating_models_keep_the_mass_balance
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/coating_model_run.py)
 set_tests_properties(rfb_driver_coating_models_keep_the_mass_balance PROPERTIES LABELS integration TIMEOUT 900)
 
+# A steady frozen packed annulus does not depend on the gas time step: dt 1.5e-4 s against 1.5e-5 s
+# within 7 % (harmonic face conductance: 4.7 %; the linear one gave 10.9 %;
+# tests/tools/packed_annulus_time_step.py, docs/verification-coupling.md).
+add_test(NAME packed_annulus_steady_state_does_not_depend_on_the_time_step
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/packed_annulus_time_step.py
+          --solver $<TARGET_FILE:cfdDemFoam>)
+set_tests_properties(packed_annulus_steady_state_does_not_depend_on_the_time_step PROPERTIES LABELS integration TIMEOUT 900)
+
+# --vessel-wall mesh|primitive of the RFB driver: the DEM wall fixes each asks for, every particle
+# kept (tests/tools/vessel_wall_run.py).
+add_test(NAME rfb_driver_vessel_wall_mesh_replaces_the_primitive
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/vessel_wall_run.py)
+set_tests_properties(rfb_driver_vessel_wall_mesh_replaces_the_primitive PROPERTIES LABELS integration TIMEOUT 900)
+
 # A short coupled run (reduced RFB, 5 CFD steps) clean under valgrind memcheck in our code; what it
 # reports inside Debian's libraries is listed (tests/tools/memcheck_coupled.py, docs/sanitizers.md).
 add_test(NAME cfdDemFoam_reduced_rfb_clean_under_memcheck

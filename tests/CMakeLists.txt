@@ -1,6 +1,7 @@
 # Unit tests of the engine-neutral core: milliseconds, no engine.
 add_executable(rfbUnitTests
   unit/test_rotating_frame.cpp
+  unit/test_axial_basis.cpp
   unit/test_spray_cone.cpp
   unit/test_coating_statistics.cpp
   unit/test_drag_laws.cpp

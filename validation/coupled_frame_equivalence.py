@@ -14,10 +14,18 @@ validation/paper/fig10_cv_G.py at 10 G, --seeds, default 3). Compared, over the 
 A statistic passes when |lab - rotating| <= --factor x max_k |seed k - rotating| (default 3):
 the frames agree within the scatter that a different bed of the same statistics shows. Writes
 validation/results/coupled_frame_equivalence.{json,csv} (or validation/run/... with --quick).
+
+--voidage divided runs both frames and their seeds with the divided voidage instead of the
+default centre method (runs frames-{rotating,lab}-divided[-seed<k>], --end long, from the same
+beds and cone), into coupled_frame_equivalence_divided.{json,csv}. It tells whether a frame
+difference is the centre method's: in the lab frame the whole bed crosses the fixed cells at the
+vessel's speed, and each crossing moves a whole particle volume from one cell to the next
+(docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed).
 Exit 0: all pass; 1: one fails; 2: a run failed. With --quick a study: it asserts nothing (the
 statistics are evaluated and written, but short runs show no trend; only a failed run fails).
 
-  validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--seeds 3] [--quick]"""
+  validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--seeds 3]
+                                          [--voidage centre|divided] [--quick]"""
 import csv
 import json
 import os
@@ -70,6 +78,8 @@ def main():
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
     p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
     p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
+    p.add_argument("--voidage", choices=["centre", "divided"], default="centre",
+                   help="voidage method of all runs (default centre: the rotating runs are Fig. 10's)")
     a = p.parse_args()
     end = pr.QUICK_END if a.quick else a.end
     t_from = 0.3 if a.quick else a.t_from
@@ -78,13 +88,18 @@ def main():
         seeds = [1, 2]  # the spread needs a second bed, in quick mode too
     # the rotating runs are the 10 G runs of validation/paper/fig10_cv_G.py (longer: cut to the
     # window); the lab run takes their spray cone, so that only the frame or the bed differs
-    rotating = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick)
+    # (with --voidage divided runs of their own, as long as the window)
+    if a.voidage == "centre":
+        name, rot_end, extra, lab_name = "rfb-G10-1.8umf", pr.RFB_END, [], "frames-lab"
+    else:
+        name, rot_end, extra, lab_name = "frames-rotating-divided", end, ["--voidage", "divided"], "frames-lab-divided"
+    rotating = pr.rfb(name, 10, 1.8, rot_end, a.quick, extra=extra)
     options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
-               "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")]
+               "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")] + extra
     runs = {"rotating": rotating,
-            "lab": pr.run_case("frames-lab", "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick)}
+            "lab": pr.run_case(lab_name, "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick)}
     for k in seeds[1:]:
-        runs[f"seed{k}"] = pr.rfb("rfb-G10-1.8umf", 10, 1.8, pr.RFB_END, a.quick, seed=k)
+        runs[f"seed{k}"] = pr.rfb(name, 10, 1.8, rot_end, a.quick, seed=k, extra=extra)
     s = {k: statistics(v, t_from, end) for k, v in runs.items()}
     others = [f"seed{k}" for k in seeds[1:]]
     items, rows = [], []
@@ -106,17 +121,19 @@ def main():
                          frames_cv <= a.factor * max(by_seed)))
     d = os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick else os.path.join(pr.ROOT, "validation", "results")
     os.makedirs(d, exist_ok=True)
-    with open(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), "w", newline="") as f:
+    stem = "coupled_frame_equivalence" + ("" if a.voidage == "centre" else "_" + a.voidage)
+    with open(os.path.join(d, stem + ".csv.tmp"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["statistic", "rotating", "lab", "other_seeds", "abs_lab_minus_rotating", "largest_abs_seed_minus_rotating"])
         w.writerows(rows)
-    os.replace(os.path.join(d, "coupled_frame_equivalence.csv.tmp"), os.path.join(d, "coupled_frame_equivalence.csv"))
+    os.replace(os.path.join(d, stem + ".csv.tmp"), os.path.join(d, stem + ".csv"))
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
               "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor, "seeds": seeds,
+              "voidage": a.voidage, "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
               "quick": a.quick, "items": items}
-    with open(os.path.join(d, "coupled_frame_equivalence.json.tmp"), "w") as f:
+    with open(os.path.join(d, stem + ".json.tmp"), "w") as f:
         json.dump(result, f, indent=1)
-    os.replace(os.path.join(d, "coupled_frame_equivalence.json.tmp"), os.path.join(d, "coupled_frame_equivalence.json"))
+    os.replace(os.path.join(d, stem + ".json.tmp"), os.path.join(d, stem + ".json"))
     for it in items:
         print(f"{'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}")
     if a.quick:

@@ -12,7 +12,7 @@ the bed's voidage is not uniform (looser at the distributor wall and at the free
 whose cell is partly empty) and Ergun's (1-e)^2/e^3 is steep (validation/README.md).
 
   validation/packed_annulus_ergun.py --solver build/bin/cfdDemFoam [--voidage-method divided] [--smoothing L]
-      [--nr 12] [--grading 0.5] [--u0 1.0] [--dump cases/rfb-dem/run/reduced-rotating/bed_spunup.dump]"""
+      [--nr 12] [--grading 0.5] [--u0 1.0] [--dt 1e-4] [--dump cases/rfb-dem/run/reduced-rotating/bed_spunup.dump]"""
 import argparse
 import math
 import os
@@ -41,6 +41,7 @@ def main():
     p.add_argument("--smoothing", type=float, default=0.0, help="voidageSmoothingLength, m (0: none)")
     p.add_argument("--nr", type=int, default=12)
     p.add_argument("--grading", type=float, default=0.5)
+    p.add_argument("--dt", type=float, default=1e-4, help="gas time step, s (the run lasts 300 of them, at least 0.03 s)")
     p.add_argument("--tolerance", type=float, default=None, help="exit 1 when the ratio is off 1 by more")
     p.add_argument("--keep", metavar="DIR", help="run in DIR and keep it")
     a = p.parse_args()
@@ -54,7 +55,9 @@ def main():
     work = a.keep or tempfile.mkdtemp()
     try:
         case = os.path.join(work, "case")
-        make_annulus_case(case, properties(a), particles, 0.03, 1e-4,
+        if not a.dt > 0:
+            sys.exit(f"packed_annulus_ergun.py: --dt must be > 0, got {a.dt}")
+        make_annulus_case(case, properties(a), particles, max(0.03, 300 * a.dt), a.dt,
                           ["--filter", str(a.filter), "--depth", str(a.depth), "--nr", str(a.nr), "--grading",
                            str(a.grading), "--periodic", "--nz", "1"], a.blockmesh, env)
         run([os.path.abspath(a.solver), "-case", case], env, os.path.join(case, "log.cfdDemFoam"))
@@ -83,7 +86,7 @@ def report(case, a, r_i, e, d, count):
     ratio = (total - freeboard) / ergun
     print(f"{count} frozen particles, r_i {r_i:.5f} m, eps {e:.4f}, voidage {a.voidage_method} smoothed over "
           f"{a.smoothing} m, {a.nr} cells "
-          f"radially (grading {a.grading}), u0 {a.u0} m/s: bed drop {total - freeboard:.2f} Pa (inlet - outlet "
+          f"radially (grading {a.grading}), u0 {a.u0} m/s, dt {a.dt:g} s: bed drop {total - freeboard:.2f} Pa (inlet - outlet "
           f"{total:.2f}, freeboard {freeboard:.2f}), Ergun over the annulus {ergun:.2f} Pa, ratio {ratio:.4f}")
     if a.tolerance is not None and abs(ratio - 1) > a.tolerance:
         sys.exit(f"packed annulus off Ergun by {100 * (ratio - 1):+.1f} % (tolerance {100 * a.tolerance:g} %)")

@@ -56,6 +56,15 @@ $PRESETS_USAGE
   --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
   --filter-wall lab|frame  the bag filter's wall for the particles: at rest in the lab (default, the
                      paper's stationary filter) or turning with the vessel (the earlier model)
+  --held-force axial|cartesian  how the gas force set at a coupling step is held over the DEM
+                     steps of the interval: in each particle's cylindrical basis about the vessel
+                     axis, turning with it (default), or in fixed Cartesian components (before
+                     2026-12-20; in the lab frame it pushes the bed forward,
+                     docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed)
+  --vessel-wall primitive|mesh  the vessel's wall for the particles in the rotating frame: a
+                     primitive cylinder (default, exact) or the lab frame's 240-gon STL held at rest
+                     (a diagnostic: it separates the polygonal wall from the frame when the frames
+                     are compared, docs/verification-coupling.md#lab-against-rotating-frame)
   --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
                      gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
@@ -76,7 +85,7 @@ $PRESETS_USAGE
 USAGE
 }
 
-sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab vesselWall=primitive heldForce=axial trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -93,6 +102,8 @@ while [[ $# -gt 0 ]]; do
         --coating) need "$@"; coating="$2"; shift 2 ;;
         --swirl) need "$@"; swirl="$2"; shift 2 ;;
         --filter-wall) need "$@"; filterWall="$2"; shift 2 ;;
+        --vessel-wall) need "$@"; vesselWall="$2"; shift 2 ;;
+        --held-force) need "$@"; heldForce="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
         --np) need "$@"; np="$2"; shift 2 ;;
         --model) need "$@"; model="$2"; shift 2 ;;
@@ -136,6 +147,11 @@ filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
 [[ "$sprayZone" == lab || "$sprayZone" == vessel ]] || die "--spray-zone must be lab or vessel, got '$sprayZone'"
 [[ "$sprayZone" == vessel && "$frame" == lab ]] && die "--spray-zone vessel (a cone turning with the vessel) needs --frame rotating"
 sprayZoneTurns=0; [[ "$sprayZone" == vessel ]] && sprayZoneTurns=1
+[[ "$vesselWall" == primitive || "$vesselWall" == mesh ]] || die "--vessel-wall must be primitive or mesh, got '$vesselWall'"
+[[ "$vesselWall" == mesh && "$frame" == lab ]] && die "--vessel-wall mesh (the STL at rest in the frame) needs --frame rotating; the lab frame always turns the STL"
+vesselMesh=0; [[ "$vesselWall" == mesh ]] && vesselMesh=1
+[[ "$heldForce" == axial || "$heldForce" == cartesian ]] || die "--held-force must be axial or cartesian, got '$heldForce'"
+heldForceAxial=1; [[ "$heldForce" == cartesian ]] && heldForceAxial=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
 case "$coating" in  # fix spray/coating's model keyword; the unit of C_m in the results' manifest
     residence) coatingModel="residence"; cmUnit="DEM steps in the spray zone (fix spray/coating model residence)" ;;
@@ -205,7 +221,9 @@ umfArgs=(--umf annulus)
 case "$umf" in
     wenyu) umfArgs=(--umf wenyu) ;;
     ramp)
-        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
+        # v2: measured with the harmonic face conductance of the pressure equation (2026-12-20: the
+        # packed branch went from 0.92 to 0.98 of Ergun); an earlier entry is measured again
+        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/v2-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
         [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
         awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && umfCache+="-smooth$smoothing"
         # one measurement per cache entry: a second run that needs it waits for the first's
@@ -237,7 +255,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|" "$1"
+        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"

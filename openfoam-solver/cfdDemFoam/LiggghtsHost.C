@@ -155,6 +155,8 @@ void LiggghtsHost::setForces(const std::vector<double>& forces)
     {
         f[i][0] = forces[3*i]; f[i][1] = forces[3*i + 1]; f[i][2] = forces[3*i + 2];
     }
+    // with `axis`, the fix takes each force into its particle's basis at these positions
+    fix->forcesSet();
 }
 
 double LiggghtsHost::timeStep() const { return lmp_->update->dt; }
