@@ -52,6 +52,16 @@ def run_logged(command, env, log, timeout=900):
     return result.stdout
 
 
+def spun_up_bed(work, spinup=0.1):
+    """The reduced rotating-frame bed spun up for `spinup` s (cases/rfb-dem/Allrun --coat 0) into
+    work/bed, its log work/log.bed; the folder (bed_spunup.restart, bed_spunup.dump). A short
+    spin-up is enough for checks that need a bed, not a settled one."""
+    bed = os.path.join(work, "bed")
+    run_logged([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", repr(spinup), "--coat", "0",
+                "--run-dir", bed], None, os.path.join(work, "log.bed"))
+    return bed
+
+
 def make_annulus_case(case, properties, particles, end, dt, mesh, blockmesh, env):
     """Write case/ (removed first): couplingProperties = properties (the text after the header),
     constant/particles.dat = particles (lines 'x y z d'), endTime end, deltaT dt; mesh: the

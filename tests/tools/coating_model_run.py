@@ -12,27 +12,24 @@ import csv
 import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
+from rfbcoating.testing import run_logged, spun_up_bed  # noqa: E402
+
 RATE = 1e-4  # kg/s, the driver's spray rate for flux and shadow
 
 
 def run(command, log):
-    with open(log, "w") as f:
-        r = subprocess.run(command, stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=900)
-    if r.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(command)} exited {r.returncode}:\n" + open(log).read()[-2000:])
+    run_logged(command, None, log)
 
 
 def main():
     failures = []
     with tempfile.TemporaryDirectory() as work:
-        bed = os.path.join(work, "bed")
-        run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", "0.1", "--coat", "0", "--run-dir", bed],
-            os.path.join(work, "log.bed"))
+        bed = spun_up_bed(work)
         for model, keyword in (("flux", "flux 1e-4"), ("shadow", "shadow 1e-4 2000")):
             case = os.path.join(work, model)
             run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--umf", "annulus", "--end", "0.003",

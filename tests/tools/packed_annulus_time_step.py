@@ -17,6 +17,8 @@ import sys
 import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
+from rfbcoating.testing import spun_up_bed  # noqa: E402
 
 
 def ratio(solver, dump, dt):
@@ -38,13 +40,7 @@ def main():
     p.add_argument("--tolerance", type=float, default=0.07)
     a = p.parse_args()
     with tempfile.TemporaryDirectory() as work:
-        bed = os.path.join(work, "bed")
-        with open(os.path.join(work, "log.bed"), "w") as log:
-            r = subprocess.run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", "0.1", "--coat", "0",
-                                "--run-dir", bed], stdout=log, stderr=subprocess.STDOUT, timeout=900)
-        if r.returncode != 0:
-            sys.exit("FAIL: the 0.1 s spin-up failed:\n" + open(os.path.join(work, "log.bed")).read()[-2000:])
-        dump = os.path.join(bed, "bed_spunup.dump")
+        dump = os.path.join(spun_up_bed(work), "bed_spunup.dump")
         coarse, _ = ratio(a.solver, dump, 1.5e-4)
         fine, _ = ratio(a.solver, dump, 1.5e-5)
     change = coarse / fine - 1

@@ -7,31 +7,23 @@ defines the primitive and no cylMesh, and both runs keep every particle inside t
 (What the wall changes in a bed: docs/verification-coupling.md, 2 s runs.)"""
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-
-
-def run(command, log):
-    with open(log, "w") as f:
-        r = subprocess.run(command, stdout=f, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, timeout=900)
-    if r.returncode != 0:
-        sys.exit(f"FAIL: {' '.join(command)} exited {r.returncode}:\n" + open(log).read()[-2000:])
+sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
+from rfbcoating.testing import run_logged, spun_up_bed  # noqa: E402
 
 
 def main():
     failures = []
     with tempfile.TemporaryDirectory() as work:
-        bed = os.path.join(work, "bed")
-        run([os.path.join(ROOT, "cases", "rfb-dem", "Allrun"), "--spinup", "0.1", "--coat", "0", "--run-dir", bed],
-            os.path.join(work, "log.bed"))
+        bed = spun_up_bed(work)
         for wall in ("primitive", "mesh"):
             case = os.path.join(work, wall)
-            run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--umf", "annulus", "--end", "0.003",
-                 "--vessel-wall", wall, "--restart", os.path.join(bed, "bed_spunup.restart"), "--run-dir", case],
-                os.path.join(work, f"log.{wall}"))
+            run_logged([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--umf", "annulus", "--end", "0.003",
+                        "--vessel-wall", wall, "--restart", os.path.join(bed, "bed_spunup.restart"), "--run-dir", case],
+                       None, os.path.join(work, f"log.{wall}"))
             log = open(os.path.join(case, "log.liggghts"), errors="replace").read()
             # the commands LIGGGHTS ran (the if branches it took), not the comments or the if lines
             ran = [l for l in log.splitlines() if l.startswith("fix ")]
