@@ -2,7 +2,9 @@
 """Write validation/REPORT.md from the committed results of validation/paper/ (figNN.json,
 figNN.png in validation/results/paper/): every figure, every asserted item with its figure, the
 paper's value beside ours, and the command, commit and date that made each result. A figure
-whose result is missing is listed as not run.
+whose result is missing is listed as not run; one made from runs of an older version of the cases
+(its run_version, or none, against paper_runs.RUN_VERSION) is marked so, until its script is run
+again.
 
   validation/paper/make_report.py"""
 import json
@@ -26,6 +28,20 @@ FIGURES = [
 PICTURES = {"fig06_07_12": ["fig06_07", "fig12"]}
 
 
+def stale(result):
+    """The report's warning lines for a result made from runs of an older version of the cases."""
+    made = result.get("run_version")
+    if made == pr.RUN_VERSION:
+        return []
+    return [f"**Made from runs of an older version of the cases** (run version {made or 'before issue7-4'}, now "
+            f"{pr.RUN_VERSION}: {RUN_VERSION_CHANGE}); running the script again remakes them.", ""]
+
+
+# what the current run version changed, for the warning above
+RUN_VERSION_CHANGE = ("the pressure equation's face conductance made harmonic and the gas force held in the "
+                      "particles' axial basis, 2026-12-20")
+
+
 def main():
     results = os.path.join(pr.ROOT, "validation", "results", "paper")
     lines = ["# Validation report: the paper's figures",
@@ -45,7 +61,7 @@ def main():
             summary.append((title, "not run"))
             continue
         r = json.load(open(path))
-        lines += [f"`{r['command']}` at commit {r['commit']}, {r['date']}.", "",
+        lines += [f"`{r['command']}` at commit {r['commit']}, {r['date']}.", ""] + stale(r) + [
                   ] + [f"![{png}](results/paper/{png}.png)" for png in PICTURES.get(name, [name])] + ["",
                   "| item | ours | paper | holds |", "|---|---|---|---|"]
         for it in r["items"]:
@@ -54,17 +70,19 @@ def main():
                          f"{'yes' if it['pass'] else '**no**'} |")
         lines.append("")
         held = sum(1 for it in r["items"] if it["pass"])
-        summary.append((title, f"{held} of {len(r['items'])} items hold"))
+        summary.append((title, f"{held} of {len(r['items'])} items hold" + (" (older runs)" if stale(r) else "")))
     frames = os.path.join(pr.ROOT, "validation", "results", "coupled_frame_equivalence.json")
     lines += ["## Coupled lab frame against the rotating frame (10 G, 1.8 u_mf)", ""]
     if os.path.exists(frames):
         r = json.load(open(frames))
         lines += [f"`{r['command']}` at commit {r['commit']}, {r['date']}; window {r['window_s']} s; a statistic holds "
                   f"when the frames differ by at most {r['factor']:g}x the largest difference between the rotating-frame "
-                  f"beds of seeds {', '.join(str(k) for k in r.get('seeds', [1, 2])[1:])} and seed 1.", "", "| statistic | values | holds |", "|---|---|---|"]
+                  f"beds of seeds {', '.join(str(k) for k in r.get('seeds', [1, 2])[1:])} and seed 1.", ""] + stale(r) + [
+                  "| statistic | values | holds |", "|---|---|---|"]
         lines += [f"| {it['item']} | {it['value']} | {'yes' if it['pass'] else '**no**'} |" for it in r["items"]]
         held = sum(1 for it in r["items"] if it["pass"])
-        summary.append(("Coupled lab against rotating frame", f"{held} of {len(r['items'])} items hold"))
+        summary.append(("Coupled lab against rotating frame",
+                        f"{held} of {len(r['items'])} items hold" + (" (older runs)" if stale(r) else "")))
     else:
         lines.append("Not run yet: `/usr/bin/python3 validation/coupled_frame_equivalence.py`.")
         summary.append(("Coupled lab against rotating frame", "not run"))

@@ -307,7 +307,7 @@ def write_result(figure, items, rows, header, quick, argv, runs):
         w.writerows(rows)
     os.replace(os.path.join(d, figure + ".csv.tmp"), os.path.join(d, figure + ".csv"))
     result = {"figure": figure, "quick": quick, "command": command_line(argv),
-              "commit": git_commit(), "date": datetime.date.today().isoformat(),
+              "commit": git_commit(), "date": datetime.date.today().isoformat(), "run_version": RUN_VERSION,
               "runs": {k: os.path.relpath(v, ROOT) for k, v in runs.items()}, "items": items}
     with open(os.path.join(d, figure + ".json.tmp"), "w") as f:
         json.dump(result, f, indent=1)
