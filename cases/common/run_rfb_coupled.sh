@@ -64,7 +64,7 @@ $PRESETS_USAGE
   --vessel-wall primitive|mesh  the vessel's wall for the particles in the rotating frame: a
                      primitive cylinder (default, exact) or the lab frame's 240-gon STL held at rest
                      (a diagnostic: it separates the polygonal wall from the frame when the frames
-                     are compared, docs/verification-coupling.md#lab-against-rotating-frame)
+                     are compared, docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed)
   --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
                      gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
