@@ -15,10 +15,9 @@ import re
 import sys
 import tempfile
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
-from rfbcoating.testing import run_logged, spun_up_bed  # noqa: E402
+from rfbcoating.testing import run_logged, spun_up_bed
 
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RATE = 1e-4  # kg/s, the driver's spray rate for flux and shadow
 
 

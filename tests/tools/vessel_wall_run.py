@@ -10,9 +10,9 @@ import re
 import sys
 import tempfile
 
+from rfbcoating.testing import run_logged, spun_up_bed
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
-from rfbcoating.testing import run_logged, spun_up_bed  # noqa: E402
 
 
 def main():
