@@ -82,6 +82,10 @@ set_tests_properties(coupled_compare_frames_and_ranks_pipeline_quick PROPERTIES 
 add_test(NAME coupled_frame_equivalence_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
 set_tests_properties(coupled_frame_equivalence_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
+# the same with the divided voidage in both frames and the seed runs (--voidage divided)
+add_test(NAME coupled_frame_equivalence_divided_pipeline_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --voidage divided --quick)
+set_tests_properties(coupled_frame_equivalence_divided_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 # Ours against stock DPMFoam on the FB slice (validation/fb_dpmfoam_compare.py); quick: 40-step runs
 # of both, post-processing and rfb-compare (the pipeline only; the committed full run is the result).
 add_test(NAME fb_dpmfoam_compare_pipeline_quick
