@@ -6,7 +6,7 @@
 // the vessel axis: after an angle d the radial force -F e_r(0) has a tangential part F sin d
 // along the motion, a torque about the axis that the gas never gave (it took -F e_r, no torque).
 // In the lab frame the whole RFB bed travels at omega R, so over a 10-step interval the bed is
-// pushed forward by about F omega (5 dt) = 0.3 % of its centrifugal weight, a third of the gas's
+// pushed forward by about F omega (5 dt) = 0.3 % of its centrifugal weight, some 40 % of the gas's
 // own drive (docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed).
 // Held in the particle's axial basis, the force turns with it: the torque about the axis is
 // what the gas gave, in either frame, and a force along the axis stays along it.
