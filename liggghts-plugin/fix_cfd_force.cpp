@@ -22,7 +22,7 @@ constexpr double kRestartTag = 4711.0;
 }
 
 FixCfdForce::FixCfdForce(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), property_(nullptr), restored_(false), axial_(false), axis_(), origin_(), held_(nullptr)
+    : Fix(lmp, narg, arg), property_(nullptr), growCallback_(false), restored_(false), axial_(false), axis_(), origin_(), held_(nullptr)
 {
   rfb::ArgumentParser parser(error, "cfd/force", narg, arg, 3);
   bool originGiven = false;
@@ -70,7 +70,19 @@ void FixCfdForce::post_create()
   property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, true, style);
   // with `axis`, the set force in its particle's basis, kept in restarts for the same reason
   if (axial_) held_ = rfb::perAtomStore(modify, heldId_, {0.0, 0.0, 0.0}, true, style);
+  // A dump reads array_atom itself, at any time (before a first run, after the store moved):
+  // registered after the store, so that its grow_arrays comes first.
+  array_atom = property_->array_atom;
+  rfb::growWithStore(this, atom, modify);
+  growCallback_ = true;
 }
+
+FixCfdForce::~FixCfdForce()
+{
+  if (growCallback_) atom->delete_callback(id, 0);
+}
+
+void FixCfdForce::grow_arrays(int) { array_atom = property_->array_atom; }
 
 int FixCfdForce::setmask() { return POST_FORCE; }
 

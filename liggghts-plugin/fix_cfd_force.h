@@ -24,7 +24,9 @@ namespace LAMMPS_NS {
 class FixCfdForce : public Fix {
  public:
   FixCfdForce(class LAMMPS *, int, char **);
+  ~FixCfdForce();
   void post_create();
+  void grow_arrays(int);
   int setmask();
   void init();
   void setup(int);
@@ -44,6 +46,7 @@ class FixCfdForce : public Fix {
 
   std::string propertyId_;
   class FixPropertyAtom *property_;
+  bool growCallback_;  // registered with the atoms: array_atom follows the store when it moves
   bool restored_;  // read from a restart: the first set-up adds the force of the step it was written at
   bool axial_;     // `axis` given: the force is held in the particle's axial basis
   rfb::Vector3 axis_, origin_;

@@ -88,7 +88,7 @@ constexpr int kRestartValues = 6;
 FixSprayCoating::FixSprayCoating(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg),
       cone_({0, 0, 0}, {0, 0, 1}, 1.0, 0.5),
-      model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr),
+      model_(RESIDENCE), sprayRate_(0.0), rays_(0), frame_(nullptr), property_(nullptr), growCallback_(false),
       file_(nullptr), fileEvery_(0), fileOpened_(false), restoredFromRestart_(false), sprayedMass_(0.0), oversprayMass_(0.0),
       statisticsStep_(-1), start_(0.0), startAnnounced_(false),
       skipRequested_(true), skipActive_(false), candidatesValid_(false), candidatesBuild_(-1),
@@ -145,6 +145,7 @@ void FixSprayCoating::openFile()
 
 FixSprayCoating::~FixSprayCoating()
 {
+  if (growCallback_) atom->delete_callback(id, 0);
   if (file_) fclose(file_);
 }
 
@@ -218,7 +219,15 @@ void FixSprayCoating::post_create()
   // Per-particle state lives in a fix property/atom: it migrates with the particles and is
   // kept in restart files. Columns: C_m, passes, time in zone, last exit (-1: never), in zone.
   property_ = rfb::perAtomStore(modify, propertyId_, {0.0, 0.0, 0.0, -1.0, 0.0}, true, style);
+  // A dump reads array_atom itself, at any time: before a first run (a run continued from a
+  // checkpoint at its end time runs no step before its final dump) and after the store moved.
+  // Registered after the store, so its grow_arrays comes first.
+  array_atom = property_->array_atom;
+  rfb::growWithStore(this, atom, modify);
+  growCallback_ = true;
 }
+
+void FixSprayCoating::grow_arrays(int) { array_atom = property_->array_atom; }
 
 int FixSprayCoating::setmask()
 {

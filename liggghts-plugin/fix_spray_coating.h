@@ -24,6 +24,7 @@ class FixSprayCoating : public Fix {
   FixSprayCoating(class LAMMPS *, int, char **);
   ~FixSprayCoating();
   void post_create();
+  void grow_arrays(int);
   int setmask();
   void init();
   void setup(int);
@@ -67,6 +68,7 @@ class FixSprayCoating : public Fix {
   class FixRotatingFrame *frame_;
   std::string propertyId_;
   class FixPropertyAtom *property_;
+  bool growCallback_;  // registered with the atoms: array_atom follows the store when it moves
   std::string fileName_;
   FILE *file_;
   int fileEvery_;

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include "atom.h"
+#include "fix.h"
 #include "fix_property_atom.h"
 #include "modify.h"
 
@@ -30,6 +32,12 @@ LAMMPS_NS::FixPropertyAtom* perAtomStore(LAMMPS_NS::Modify* modify, const std::s
     std::vector<char*> arg;
     for (auto& w : words) arg.push_back(&w[0]);
     return modify->add_fix_property_atom(static_cast<int>(arg.size()), arg.data(), caller);
+}
+
+void growWithStore(LAMMPS_NS::Fix* fix, LAMMPS_NS::Atom* atom, LAMMPS_NS::Modify* modify)
+{
+    atom->add_callback(0);  // appends one entry to extra_grow
+    atom->extra_grow[atom->nextra_grow - 1] = modify->find_fix(fix->id);
 }
 
 }  // namespace rfb

@@ -6,6 +6,8 @@
 #include <vector>
 
 namespace LAMMPS_NS {
+class Atom;
+class Fix;
 class Modify;
 class FixPropertyAtom;
 }
@@ -21,5 +23,12 @@ LAMMPS_NS::FixPropertyAtom* perAtomStore(LAMMPS_NS::Modify* modify, const std::s
 // The existing store, or nullptr.
 LAMMPS_NS::FixPropertyAtom* findPerAtomStore(LAMMPS_NS::Modify* modify, const std::string& id, int columns,
                                              const char* caller);
+
+// Registers `fix` for the atoms' grow callback after its stores, so that its grow_arrays()
+// runs once they have moved and can re-point its array_atom at them (a dump reads array_atom
+// itself, at any time). Called from post_create(), where the stores exist: Atom::add_callback
+// is meant for constructors and there takes the slot after the last fix, so the index it
+// stored is corrected to the fix's own. Undo with atom->delete_callback(fix->id, 0).
+void growWithStore(LAMMPS_NS::Fix* fix, LAMMPS_NS::Atom* atom, LAMMPS_NS::Modify* modify);
 
 }  // namespace rfb

@@ -4,6 +4,7 @@ add_executable(rfbLiggghtsTests
   liggghts_session.cpp
   test_fix_rotating_frame.cpp
   test_fix_spray_coating.cpp
+  test_fix_cfd_force.cpp
   test_contact_law.cpp
   test_restart.cpp
   test_pair_gran_paper.cpp
