@@ -3,7 +3,10 @@
 probability plot. Asserted at the end: no particle uncoated, and the probability plot straight
 (R^2 of C_m against the normal quantiles >= 0.99). Reported, to say where a tail comes from:
 the particles that were ever within 5 mm of the bag filter at a dump of the coating time (the
-fastest gas, inside the spray cone), their share of the total C_m, and R^2 without them.
+fastest gas, inside the spray cone), their share of the total C_m, and R^2 without them; and the
+same plot at 40 G, 1.8 u_mf (Fig. 10's seed-1 run), where our bed stays off the filter: at 2.1 of
+the model's own u_mf the gas at r < 21 mm is faster than a particle's terminal velocity there
+(rfb-umf's warning), so what bubbles throw inwards is held on the filter in the spray cone.
 
   validation/paper/fig08_normal_probability.py [--quick] [--end 5.3]"""
 import sys
@@ -40,14 +43,20 @@ def main():
     folder = pr.rfb("rfb-G40-2.1umf", 40, 2.1, a.end, a.quick)
     snaps = pr.coating_snapshots(folder)
     picks = [snaps[int(k * (len(snaps) - 1) / 4)] for k in range(1, 5)]
-    fig, ax = plt.subplots(figsize=(6, 5))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 5))
     rows, r2 = [], {}
-    for t, cm in picks:
-        (q, ordered), (slope, intercept, r) = stats.probplot(cm, dist="norm")
-        r2[t] = r * r
-        ax.plot(ordered, q, ".", ms=2, label=f"t = {t:.2f} s (R^2 {r * r:.4f})")
-        rows.append([f"{t:.4g}", f"{cm.mean():.6g}", f"{cm.std():.6g}", f"{cm.std() / cm.mean():.5g}",
-                     f"{np.mean(cm == 0):.5g}", f"{r * r:.6f}"])
+
+    def plot(axes, multiple, snapshots):
+        result = {}
+        for t, cm in snapshots:
+            (q, ordered), (slope, intercept, r) = stats.probplot(cm, dist="norm")
+            result[t] = r * r
+            axes.plot(ordered, q, ".", ms=2, label=f"t = {t:.2f} s (R^2 {r * r:.4f})")
+            rows.append([multiple, f"{t:.4g}", f"{cm.mean():.6g}", f"{cm.std():.6g}", f"{cm.std() / cm.mean():.5g}",
+                         f"{np.mean(cm == 0):.5g}", f"{r * r:.6f}"])
+        return result
+
+    r2 = plot(ax, 2.1, picks)
     t_end, cm_end = picks[-1]
     items = [pr.item("no particle uncoated at the end", f"{int(np.sum(cm_end == 0))} of {len(cm_end)}",
                      np.sum(cm_end == 0) == 0, paper="none uncoated"),
@@ -65,11 +74,25 @@ def main():
     else:
         items.append(pr.item("particles ever within 5 mm of the bag filter during the coating time (reported)",
                              f"{int(held.sum())} of {len(ids)}", True, note="reported"))
-    ax.set_xlabel("C_m (DEM steps in the zone)"); ax.set_ylabel("normal quantile")
-    ax.set_title("Fig. 8: RFB 40 G, 2.1 u_mf, reduced slice"); ax.legend(fontsize=8)
+    near_max = pr.operating_point(folder)["near_filter_max"]
+    items.append(pr.item("operating point 40 G, 2.1 u_mf: particles within 5 mm of the filter at a dump, most (reported)",
+                         f"{100 * near_max:.1f} %", True,
+                         note="the paper shows an annular bed here; ours is blown onto the filter (see the docstring)"))
+    lower = pr.rfb("rfb-G40-1.8umf", 40, 1.8, a.end, a.quick)  # Fig. 10's seed-1 run
+    lower_snaps = pr.coating_snapshots(lower)
+    lower_r2 = plot(ax2, 1.8, [lower_snaps[int(k * (len(lower_snaps) - 1) / 4)] for k in range(1, 5)])
+    lower_end = max(lower_r2)
+    lower_cm = lower_snaps[-1][1]
+    items.append(pr.item("the same at 40 G, 1.8 u_mf, a bed off the filter: never coated and R^2 at the end (reported)",
+                         f"{int(np.sum(lower_cm == 0))} of {len(lower_cm)} uncoated, R^2 {lower_r2[lower_end]:.4f}", True,
+                         note=f"particles within 5 mm of the filter at most "
+                              f"{100 * pr.operating_point(lower)['near_filter_max']:.2f} %; reported"))
+    for axes, title in ((ax, "Fig. 8: RFB 40 G, 2.1 u_mf, reduced slice"), (ax2, "40 G, 1.8 u_mf (bed off the filter)")):
+        axes.set_xlabel("C_m (DEM steps in the zone)"); axes.set_ylabel("normal quantile")
+        axes.set_title(title); axes.legend(fontsize=8)
     fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig08.png", dpi=120)
-    sys.exit(pr.write_result("fig08", items, rows, ["time", "mean_cm", "std_cm", "cv", "never_coated", "r2"],
-                             a.quick, sys.argv, {"40G-2.1umf": folder}))
+    sys.exit(pr.write_result("fig08", items, rows, ["u0_over_umf", "time", "mean_cm", "std_cm", "cv", "never_coated", "r2"],
+                             a.quick, sys.argv, {"40G-2.1umf": folder, "40G-1.8umf": lower}))
 
 
 if __name__ == "__main__":
