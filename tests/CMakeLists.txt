@@ -54,10 +54,12 @@ add_test(NAME rfb_umf_from_pressure_ramp_matches_packed_annulus
           --run-dir ${CMAKE_BINARY_DIR}/validation/rfb_umf_ramp)
 set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIES LABELS validation TIMEOUT 3600)
 
-# The paper's figures (validation/paper/): quick mode, 0.6 s runs that check the pipeline end to
-# end (runs, readers, plots, results); the trends are asserted by the full runs only. Fig. 9 runs
-# two seeds per velocity, so that the seed runs and the trend against their spread are exercised.
-foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb slice_against_full cone_height)
+# The paper's figures (validation/paper/) and the table of their operating points: quick mode,
+# 0.6 s runs that check the pipeline end to end (runs, readers, plots, results); the trends are
+# asserted by the full runs only. Fig. 9 runs two seeds per velocity, so that the seed runs and the
+# trend against their spread are exercised.
+foreach(figure fig06_07_12_pictures fig08_normal_probability fig09_cv_gas_velocity fig10_cv_G fig11_circulation_G fig13_fb_against_rfb slice_against_full cone_height
+        operating_points)
   set(_seeds "")
   if(figure STREQUAL "fig09_cv_gas_velocity")
     set(_seeds --seeds 2)
