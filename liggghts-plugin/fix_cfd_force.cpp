@@ -82,7 +82,12 @@ FixCfdForce::~FixCfdForce()
   if (growCallback_) atom->delete_callback(id, 0);
 }
 
-void FixCfdForce::grow_arrays(int) { array_atom = property_->array_atom; }
+// Found again: the store may have been unfixed since (init() then stops the next run).
+void FixCfdForce::grow_arrays(int)
+{
+  property_ = rfb::findPerAtomStore(modify, propertyId_, 6, style);
+  array_atom = property_ ? property_->array_atom : nullptr;
+}
 
 int FixCfdForce::setmask() { return POST_FORCE; }
 

@@ -227,7 +227,12 @@ void FixSprayCoating::post_create()
   growCallback_ = true;
 }
 
-void FixSprayCoating::grow_arrays(int) { array_atom = property_->array_atom; }
+// Found again: the store may have been unfixed since (init() then stops the next run).
+void FixSprayCoating::grow_arrays(int)
+{
+  property_ = rfb::findPerAtomStore(modify, propertyId_, NCOLUMNS, style);
+  array_atom = property_ ? property_->array_atom : nullptr;
+}
 
 int FixSprayCoating::setmask()
 {
