@@ -10,7 +10,9 @@ the same sample times, and the same final state.
                   checkpoint and compared with an uninterrupted run BIT FOR BIT: the final
                   fields, pressureDrop.dat line by line, the final particle dump and the forces
                   LIGGGHTS holds at the end (the restart keeps positions, velocities and the
-                  forces of fix cfd/force exactly).
+                  forces of fix cfd/force exactly); then continued once more from its checkpoint
+                  at the end time, which runs no step and must write the same final dump (with
+                  a fix spray/coating's array beside it, and no "run 0" before the dump).
   --mode driver   cases/rfb-reduced/Allrun (a 0.1 s spin-up, then --end s with the spray open from
                   0.1 s), killed after its checkpoint at >= --kill-after s and continued with
                   --resume (and a --resume with another --half-angle must be refused, exit 2,
@@ -167,6 +169,31 @@ def solver_mode(a):
             failures.append(f"the final thermo line (step, forces LIGGGHTS holds) differs: {forces[0]} against {forces[1]}")
         print(f"solver, np {a.np}: killed after t = {name} s, continued to {last} s; fields, "
               f"{len(rows[1])} pressure-drop rows, final dump and forces compared bit for bit")
+        # continued once more, from its checkpoint at the end time: no step runs, and the end-of-run
+        # dump is written from the restart alone: the same particles, and the per-particle arrays
+        # of our fixes readable without a run (the RFB cases' final dump of f_spray crashed in
+        # LIGGGHTS' DumpCustom::pack_fix there, 2026-12-20): the case's "run 0" goes, and a spray
+        # fix (fresh: C_m 0, last exit -1) is dumped beside the forces
+        end_name, _, _ = checkpoint.prepare(killed)
+        replace_in(os.path.join(killed, "system", "controlDict"), f"startTime       {name};", f"startTime       {end_name};")
+        properties = os.path.join(killed, "constant", "couplingProperties")
+        replace_in(properties, '"run 0"', "")
+        replace_in(properties, 'f_gas[3] modify format \\"%d', 'f_gas[3] f_spray[1] f_spray[4] modify format \\"%d %.17g %.17g')
+        with open(os.path.join(killed, "DEM", "particles.in"), "a") as f:
+            f.write("fix spray all spray/coating cone apex 0.005 0.005 0.3 axis 0 0 -1 height 0.2 halfangle 30\n")
+        run(command(killed), env, os.path.join(killed, "log.at-end"), timeout=600)
+        def particle_rows(text):  # the rows after ITEM: ATOMS, by id
+            lines = text.splitlines()
+            start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+            return sorted((l.split() for l in lines[start:] if l.strip()), key=lambda r: int(r[0]))
+
+        whole_rows = particle_rows(dumps[0])
+        at_end = particle_rows(open(os.path.join(killed, "particles_final.txt")).read())
+        if [r[:-2] for r in at_end] != whole_rows or any(r[-2:] != ["0", "-1"] for r in at_end):
+            failures.append(f"continued from its checkpoint at the end ({end_name} s): the final dump differs "
+                            f"from the uninterrupted run's, or the spray fix's columns are not 0 -1")
+        print(f"continued from the checkpoint at the end time ({end_name} s): no step; the final dump, with "
+              f"fix spray/coating's array, written from the restart")
     if failures:
         sys.exit("FAILED:\n  " + "\n  ".join(failures))
     print("OK")
