@@ -4,7 +4,8 @@
 samples hold a handful of entries), and the ratio of the mean circulation times FB/RFB (the
 paper's estimator) within a factor 1.5 of the paper's 2.43/0.68 = 3.6. Reported: each mean
 against the paper's absolute value. Default: the reduced slices (FB 10 s, RFB 5 s of coating);
---full: the paper's whole vessel and box (hours: cases/rfb-paper on 2 ranks, cases/fb-paper).
+--full: the paper's whole vessel and box (hours: cases/rfb-paper and cases/fb-paper, each on 2 ranks;
+run it in pieces with --piece-minutes, each call continuing from the last checkpoint).
 
   validation/paper/fig13_fb_against_rfb.py [--quick] [--full] [--fb-end 10.8] [--rfb-end 5.3]"""
 import sys
@@ -28,7 +29,7 @@ def main():
     variant = "full" if a.full else "reduced"
     if a.full or a.fb_end != pr.FB_END:
         fb_options = ["--full" if a.full else "--reduced", "--umf-multiple", "1.8",
-                      "--end", repr(pr.QUICK_END if a.quick else a.fb_end)]
+                      "--end", repr(pr.QUICK_END if a.quick else a.fb_end)] + (["--np", "2"] if a.full else [])
         fb = pr.run_case(f"fb-{variant}-1.8umf", "fb-paper/Allrun", fb_options, a.quick)
     else:
         fb = pr.fb(a.quick)  # the run Figs. 6/7/12 draw too
