@@ -182,6 +182,7 @@ def solver_mode(a):
         with open(os.path.join(killed, "DEM", "particles.in"), "a") as f:
             f.write("fix spray all spray/coating cone apex 0.005 0.005 0.3 axis 0 0 -1 height 0.2 halfangle 30\n")
         run(command(killed), env, os.path.join(killed, "log.at-end"), timeout=600)
+
         def particle_rows(text):  # the rows after ITEM: ATOMS, by id
             lines = text.splitlines()
             start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1

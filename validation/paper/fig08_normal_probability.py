@@ -44,7 +44,7 @@ def main():
     snaps = pr.coating_snapshots(folder)
     picks = [snaps[int(k * (len(snaps) - 1) / 4)] for k in range(1, 5)]
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 5))
-    rows, r2 = [], {}
+    rows = []
 
     def plot(axes, multiple, snapshots):
         result = {}

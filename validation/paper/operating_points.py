@@ -15,8 +15,6 @@ import os
 import sys
 
 import paper_runs as pr
-from rfbcoating import runs
-from rfbcoating.bed_load import turning_load
 
 POINTS = ((10, 1.5), (10, 1.8), (10, 2.1), (20, 1.8), (40, 1.8), (40, 2.1))
 HEADER = ["G", "u0_over_umf", "u0_m_s", "drop_over_weight", "drop_over_turning_load", "lead_m_s",
@@ -26,14 +24,10 @@ HEADER = ["G", "u0_over_umf", "u0_m_s", "drop_over_weight", "drop_over_turning_l
 
 def row(G, multiple, folder):
     op = pr.operating_point(folder)
-    omega = pr.case_value(folder, "vesselOmega")
-    drop = op["drop_over_weight"] * 0.6 * (1373 - 1.205) * omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2
-    load = turning_load(folder, runs.read_coupled_case(folder), omega, 0.5)
     data, _ = pr.coating(folder)
     exact, paper = pr.circulation_times(folder)
     return [G, multiple, pr.case_value(folder, "superficialVelocity"), op["drop_over_weight"],
-            drop / load["full"] if load else float("nan"), load["slip"] if load else float("nan"),
-            op["near_filter_max"], op["bubble_share"], float(data["Cv"][-1]), float(data["uncoatedFraction"][-1]),
+            op["drop_over_turning_load"], op["lead"], op["near_filter_max"], op["bubble_share"], float(data["Cv"][-1]), float(data["uncoatedFraction"][-1]),
             exact, paper["mean_s"], paper["mean_s"] / pr.period(folder)]
 
 

@@ -244,8 +244,10 @@ def coating_snapshots(folder):
 def operating_point(folder, t_from=0.5):
     """The bed at the run's operating point: drop over the fully fluidized value (the bed's weight in
     the centrifugal field, (1 - 0.4)(rho_p - rho_f) omega^2 (R^2 - 0.048^2) / 2, as plot_coupled.py),
-    the largest share of the particles within 5 mm of the bag filter over the dumps, and the mean
-    share of bubble cells (eps > 0.8) in the settled bed region r > 0.048 m over the write times."""
+    the largest share of the particles within 5 mm of the bag filter over the dumps, the mean
+    share of bubble cells (eps > 0.8) in the settled bed region r > 0.048 m over the write times,
+    and the drop over the load of the bed as it turns with the bed's lead over the vessel in m/s
+    (rfbcoating.bed_load; NaN without dumps)."""
     import re
     omega = case_value(folder, "vesselOmega")
     weight = 0.6 * (1373 - 1.205) * omega ** 2 * (0.06 ** 2 - 0.048 ** 2) / 2
@@ -270,7 +272,9 @@ def operating_point(folder, t_from=0.5):
             f"against the load of the bed as it turns ({load['full']:.0f} Pa, the bed {load['slip']:+.3f} m/s "
             f"ahead of the vessel): {drop / load['full']:.3f}")
     return {"drop_over_weight": drop / weight, "near_filter_max": max(near),
-            "bubble_share": float(np.mean(share)) if share else math.nan, "turning_note": note}
+            "bubble_share": float(np.mean(share)) if share else math.nan, "turning_note": note,
+            "drop_over_turning_load": drop / load["full"] if load else math.nan,
+            "lead": load["slip"] if load else math.nan}
 
 
 def git_commit():
