@@ -34,8 +34,8 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
 # bumped when the cases change what a run computes: older complete runs are then made again
 RUN_VERSION = "issue7-4"  # 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
-QUICK_END = 0.6
-FB_END = 10.8  # s: the FB's spray opens at 0.8 s (run_fb_coupled.sh), 10 s of coating  # s: the quick mode's coupled runs (spray on at 0.3 s)
+QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
+FB_END = 10.8  # s: the FB's spray opens at 0.8 s (run_fb_coupled.sh), 10 s of coating
 
 
 def run_folder(name, quick):
