@@ -42,7 +42,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.optimize import curve_fit  # noqa: E402
 
-from rfbcoating import circulation, results  # noqa: E402
+from rfbcoating import circulation, results, runs  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
@@ -66,17 +66,27 @@ def long_series():
 
 
 def short_run(folder):
-    """(coating time, Cv) of a coupled run's results, made when missing (the driver's defaults from the
-    seed-2 bed with the default bed's cone)."""
-    if not os.path.exists(os.path.join(folder, "summary.txt")):
+    """(coating time, Cv) of a coupled run's results, made when missing or made by an older solver
+    (rfbcoating.runs.RUN_VERSION; the driver's defaults from the seed-2 bed with the default bed's
+    cone). A folder given with --short-run that has no stamp is used as it is."""
+    stamp = os.path.join(folder, "cv_prediction_run_version.json")
+    made = json.load(open(stamp)) if os.path.exists(stamp) else None
+    if folder == SHORT_RUN and made != runs.RUN_VERSION or not os.path.exists(os.path.join(folder, "summary.txt")):
         from paper import paper_runs as pr
+        if os.path.exists(stamp):
+            os.remove(stamp)
         print(f"cv_prediction: making the short run {folder} (cases/rfb-reduced, 1.8 s, seed-2 bed)", flush=True)
-        r = subprocess.run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--end", "1.8",
-                            "--restart", pr.seed_bed(10, 2, False), "--cone-height", pr.default_cone_height(10),
-                            "--run-dir", folder],
-                           stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "driver.log"), "w") as log:
+            r = subprocess.run([os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--end", "1.8",
+                                "--restart", pr.seed_bed(10, 2, False), "--cone-height", pr.default_cone_height(10),
+                                "--run-dir", folder],
+                               stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         if r.returncode != 0:
-            sys.exit(f"cv_prediction.py: the short run failed (exit {r.returncode}): see {folder}")
+            sys.exit(f"cv_prediction.py: the short run failed (exit {r.returncode}): see {folder}/driver.log")
+        with open(stamp + ".tmp", "w") as f:
+            json.dump(runs.RUN_VERSION, f)
+        os.replace(stamp + ".tmp", stamp)
     res = results.read(os.path.join(folder, "results"))
     t = np.asarray(res.coating["time"], float) - float(res.manifest["coating_start"])
     return t, np.asarray(res.coating["cv"], float), res
@@ -198,7 +208,8 @@ def main():
     os.replace(os.path.join(out, "cv_prediction.csv.tmp"), os.path.join(out, "cv_prediction.csv"))
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-               "commit": commit or "unknown", "date": datetime.date.today().isoformat(), "until_s": a.until, "to_s": a.to,
+               "commit": commit or "unknown", "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION,
+               "until_s": a.until, "to_s": a.to,
                "simulated_time_saved": 1 - (a.until + 0.3) / (a.to + 0.3), "tolerance": TOLERANCE,
                "band_noise_floor": {"cv": floor, "source": floor_source}, "predictions": report,
                "passed": not failures}

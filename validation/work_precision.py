@@ -20,10 +20,12 @@ Quantities (coating from 0.3 s, the run to --end, default 1.8 s):
 Cost: cfdDemFoam's CPU time (its ExecutionTime; on 2 ranks the master's times 2), in one run of this
 script (two runs at a time on the 2 cores; CPU time is what such sharing disturbs least).
 
-Output: validation/results/work_precision/ (work_precision.csv, work_precision.json with the
-command, commit and date, wp_<quantity>.png: cost against error with the Pareto front marked).
-Runs are reused when done (results/ and summary.txt of the run folder, same options), so the
-study continues where it stopped.
+Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table,
+work_precision.json with the command, commit, date and run version, wp_<quantity>.png: cost
+against error with the Pareto front marked).
+Runs are reused when done (results/ and summary.txt of the run folder, same options and
+rfbcoating.runs.RUN_VERSION), so the study continues where it stopped. Runs on several ranks go
+alone, after the serial ones.
 
   validation/work_precision.py [--quick] [--end 1.8] [--jobs 2] [--points a,b,...]
 
@@ -98,7 +100,8 @@ def run(name, options, seed, end, base):
     lab = "--frame" in options and options[options.index("--frame") + 1] == "lab"
     command = [DRIVER, "--umf", "annulus", "--end", repr(end)] + ([] if lab else ["--restart", bed(seed)]) + options
     stamp = os.path.join(folder, "work_precision_options.json")
-    if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp) and json.load(open(stamp)) == command[1:]:
+    key = command[1:] + [runs.RUN_VERSION]  # a run of an older solver is made again
+    if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp) and json.load(open(stamp)) == key:
         return folder
     os.makedirs(folder, exist_ok=True)
     if os.path.exists(stamp):
@@ -109,7 +112,7 @@ def run(name, options, seed, end, base):
         print(f"work_precision: {name} seed {seed} failed (exit {r.returncode}): see {folder}/driver.log", flush=True)
         return None
     with open(stamp + ".tmp", "w") as f:
-        json.dump(command[1:], f)
+        json.dump(key, f)
     os.replace(stamp + ".tmp", stamp)
     print(f"work_precision: {name} seed {seed} done", flush=True)
     return folder
@@ -182,6 +185,48 @@ def reference(qs):
         for k in QUANTITIES:
             floor[k] = float(np.sqrt(np.mean([s[k] ** 2 for s in single]) * n / (n - 1)))
     return ref, floor
+
+
+def failure_reason(name, seed, base):
+    """The first line of cfdDemFoam's fatal error of a failed run, else the driver's last line."""
+    folder = os.path.join(base, f"{name}-seed{seed}")
+    for log in ("log.cfdDemFoam", "driver.log"):
+        path = os.path.join(folder, log)
+        if not os.path.exists(path):
+            continue
+        lines = [line.strip() for line in open(path, errors="replace")]
+        for i, line in enumerate(lines):
+            if "FOAM FATAL" in line:
+                text = next((m for m in lines[i + 1:] if m), "")
+                return text.split(":")[0] if text else "FOAM FATAL ERROR"
+        if log == "driver.log" and lines:
+            return lines[-1]
+    return "no log"
+
+
+def write_table(rows, floor, ref, path):
+    """The study as a Markdown table (docs/work-precision.md shows it): errors in per cent, bold
+    when below the noise floor (not distinguishable from the reference)."""
+    head = "| point | options | CPU s | speed vs paper | " + " | ".join(QUANTITIES) + " |"
+    lines = [head, "|" + "---|" * (4 + len(QUANTITIES))]
+    for r in rows:
+        if r["failed"]:
+            lines.append(f"| {r['point']} | `{r['options']}` | failed: {r['reason']} |" + " |" * (1 + len(QUANTITIES)))
+            continue
+        cells = []
+        for k in QUANTITIES:
+            v = "%.1f" % (100 * r[k])
+            cells.append(f"**{v}**" if k in floor and r[k] < floor[k] else v)
+        lines.append(f"| {r['point']} | `{r['options'] or '(Table 2)'}` | {r['cpu_s']:.0f} | {r['speedup_vs_paper']:.2f} | "
+                     + " | ".join(cells) + " |")
+    if floor:
+        lines.append("| noise floor (3 seeds) | | | | " + " | ".join("%.1f" % (100 * floor[k]) for k in QUANTITIES) + " |")
+    lines += ["", f"Reference values: circulation time {ref['circ_paper']:.3f} s (paper's estimator) / "
+              f"{ref['circ_exact']:.3f} s (exact), bed drop {ref['drop']:.0f} Pa, inner radius "
+              f"{1000 * ref['inner_radius']:.1f} mm, Cv {ref['cv'][-1]:.3f} at the end of the coating."]
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(path + ".tmp", path)
 
 
 def pareto(points):
@@ -263,8 +308,13 @@ def main():
     for s in seeds:
         bed(s)
     jobs = [("reference", REFERENCE, s) for s in seeds] + [(n, POINTS[n], 1) for n in names]
+    # A run on several ranks goes alone, after the others: MPI ranks wait by spinning, and one
+    # sharing the 2 cores with another run measured many times slower, not a cost of its settings.
+    serial = [j for j in jobs if "--np" not in j[1]]
+    parallel = [j for j in jobs if "--np" in j[1]]
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        done = list(pool.map(lambda j: (j, run(j[0], j[1], j[2], end, base)), jobs))
+        done = list(pool.map(lambda j: (j, run(j[0], j[1], j[2], end, base)), serial))
+    done += [(j, run(j[0], j[1], j[2], end, base)) for j in parallel]
     refs = [folder for (name, _, _), folder in done if name == "reference" and folder]
     if len(refs) != len(seeds):
         sys.exit("work_precision.py: a reference run failed: no errors without it")
@@ -273,7 +323,8 @@ def main():
     for (name, options, seed), folder in done:
         if name == "reference" or folder is None:
             if folder is None:
-                rows.append({"point": name, "options": " ".join(options), "failed": True})
+                rows.append({"point": name, "options": " ".join(options), "failed": True,
+                             "reason": failure_reason(name, seed, base)})
             continue
         cpu, wall = cost(folder, options)
         row = {"point": name, "options": " ".join(options), "cpu_s": cpu, "wall_s": wall, "failed": False}
@@ -289,7 +340,7 @@ def main():
     out = os.path.join(ROOT, "validation", "run", "work-precision-quick") if a.quick else \
         os.path.join(ROOT, "validation", "results", "work_precision")
     os.makedirs(out, exist_ok=True)
-    header = ["point", "options", "failed", "cpu_s", "wall_s", "speedup_vs_paper"] + \
+    header = ["point", "options", "failed", "reason", "cpu_s", "wall_s", "speedup_vs_paper"] + \
              [c for k in QUANTITIES for c in (k, k + "_vs_floor")]
     with open(os.path.join(out, "work_precision.csv.tmp"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=header, extrasaction="ignore")
@@ -299,8 +350,10 @@ def main():
     for k in QUANTITIES:
         if ok:
             plot(k, ok, floor, paper_cost, out)
+    write_table(rows, floor, ref, os.path.join(out, "work_precision.md"))
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "end_s": end,
+               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION,
+               "end_s": end,
                "reference": {"options": " ".join(REFERENCE), "seeds": seeds, "cpu_s": ref_costs,
                              "values": {k: ref[k] for k in ("circ_paper", "circ_exact", "drop", "inner_radius")},
                              "cv_at_end": float(ref["cv"][-1])},

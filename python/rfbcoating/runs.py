@@ -9,6 +9,11 @@ from .results import read_table
 
 REPOSITORY = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
+# What the coupled cases compute, bumped when a change of the solver or the cases changes it: the
+# validation scripts that reuse complete runs (validation/paper/, work_precision.py, cv_prediction.py)
+# stamp their runs with it and make an older run again, and their results record it.
+RUN_VERSION = "issue7-4"  # 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
+
 
 def build_bin():
     """The folder of the executables to run: $RFB_BIN when set (ctest sets it to its own build's

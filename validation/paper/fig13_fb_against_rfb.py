@@ -5,7 +5,8 @@ samples hold a handful of entries), and the ratio of the mean circulation times 
 paper's estimator) within a factor 1.5 of the paper's 2.43/0.68 = 3.6. Reported: each mean
 against the paper's absolute value. Default: the reduced slices (FB 10 s, RFB 5 s of coating);
 --full: the paper's whole vessel and box (hours: cases/rfb-paper and cases/fb-paper, each on 2 ranks;
-run it in pieces with --piece-minutes, each call continuing from the last checkpoint).
+run it in pieces with --piece-minutes, each call continuing from the last checkpoint), written as
+fig13_full.* beside the slices' fig13.*.
 
   validation/paper/fig13_fb_against_rfb.py [--quick] [--full] [--fb-end 10.8] [--rfb-end 5.3]"""
 import sys
@@ -65,8 +66,9 @@ def main():
     ax.plot(t_fb, cv_fb, label="FB, 1 G"); ax.plot(t_rfb, cv_rfb, label="RFB, 10 G")
     ax.set_yscale("log"); ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)")
     ax.set_title(f"Fig. 13: FB against RFB, 1.8 u_mf ({variant})"); ax.legend()
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig13.png", dpi=120)
-    sys.exit(pr.write_result("fig13", items, rows, ["bed", "time", "cv"], a.quick, sys.argv, {"FB": fb, "RFB": rfb}))
+    figure = "fig13_full" if a.full else "fig13"  # the whole vessel's result beside the slices'
+    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/{figure}.png", dpi=120)
+    sys.exit(pr.write_result(figure, items, rows, ["bed", "time", "cv"], a.quick, sys.argv, {"FB": fb, "RFB": rfb}))
 
 
 if __name__ == "__main__":

@@ -20,6 +20,8 @@ FIGURES = [
     ("fig10", "Fig. 10: Cv(t) at 1.8 u_mf for 10, 20, 40 G", "fig10_cv_G.py"),
     ("fig11", "Fig. 11: mean circulation time against G", "fig11_circulation_G.py"),
     ("fig13", "Fig. 13: FB against RFB (10 G, 1.8 u_mf)", "fig13_fb_against_rfb.py"),
+    ("fig13_full", "Fig. 13 on the whole vessel and the whole FB box (10 G, 1.8 u_mf, 2 ranks each)",
+     "fig13_fb_against_rfb.py --full"),
     ("slice_against_full", "The whole vessel against the reduced slice (10 G, 1.8 u_mf): the headline case", "slice_against_full.py"),
     ("cone_height", "The spray cone's height against the circulation time (10 G, 1.8 u_mf)", "cone_height.py"),
 ]

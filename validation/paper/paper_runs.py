@@ -32,8 +32,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 
 # Nakamura, Iwasaki & Watano (2006): mean circulation times of the text and Fig. 11/13
 PAPER_CIRCULATION = {"RFB 10 G": 0.68, "FB": 2.43}
-# bumped when the cases change what a run computes: older complete runs are then made again
-RUN_VERSION = "issue7-4"  # 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
+RUN_VERSION = runs.RUN_VERSION  # older complete runs are made again (rfbcoating.runs)
 QUICK_END = 0.6  # s: the quick mode's coupled runs (spray on at 0.3 s)
 FB_END = 10.8  # s: the FB's spray opens at 0.8 s (run_fb_coupled.sh), 10 s of coating
 
