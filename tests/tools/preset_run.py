@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""--preset of the coupled RFB driver: `--preset fast` writes the fast preset's DEM step and DEM
-steps per CFD step into the case (couplingProperties) and the study's measured speed and errors
-into summary.txt; an explicit option wins over the preset (`--preset accurate --steps 7`: the
+"""--preset of the coupled RFB driver: `--preset fast` writes the settings of the study's fast
+point (validation/results/work_precision/work_precision.json, presets.fast.options) into the case
+(couplingProperties, the mesh), so that the driver's preset cannot drift from what the study
+chose, and the study's measured speed and errors into summary.txt; an explicit option wins over the preset (`--preset accurate --steps 7`: the
 accurate preset's 24 radial cells and divided voidage, but 7 steps). Short runs (3 ms) from a bed
 spun up for 0.1 s in a temporary folder."""
 import json
@@ -27,6 +28,34 @@ def entry(case, name):
     return m.group(1) if m else None
 
 
+# what each option of a study point writes into constant/couplingProperties
+ENTRIES = {"--dem-dt": "demTimeStep", "--steps": "demStepsPerCfdStep", "--voidage": "voidageMethod",
+           "--voidage-smoothing": "voidageSmoothingLength", "--kn": "knOverride"}
+
+
+def same(a, b):
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return a == b
+
+
+def check_point(case, options, label):
+    """The failures of the case folder against a study point's options (--radial-cells: the mesh)."""
+    failures = []
+    words = options.split()
+    for option, value in zip(words[::2], words[1::2]):
+        if option == "--radial-cells":
+            if f"({value} 10 1)" not in open(os.path.join(case, "system", "blockMeshDict")).read():
+                failures.append(f"{label}: the mesh has not {value} radial cells (blocks ({value} 10 1))")
+        elif option in ENTRIES:
+            if not same(entry(case, ENTRIES[option]), value):
+                failures.append(f"{label}: {ENTRIES[option]} is {entry(case, ENTRIES[option])}, not {value} ({option})")
+        else:
+            failures.append(f"{label}: the study's option {option} is not checked here (add it to ENTRIES)")
+    return failures
+
+
 def main():
     study = json.load(open(STUDY))
     failures = []
@@ -38,23 +67,22 @@ def main():
                   "--restart", os.path.join(bed, "bed_spunup.restart")]
         fast = os.path.join(work, "fast")
         run(common + ["--preset", "fast", "--run-dir", fast], os.path.join(work, "log.fast"))
-        want = {"demTimeStep": "3e-05", "demStepsPerCfdStep": "5", "voidageMethod": "centre"}
-        for name, value in want.items():
-            if entry(fast, name) != value:
-                failures.append(f"--preset fast: {name} is {entry(fast, name)}, not {value}")
+        chosen = study["presets"]["fast"]
+        if chosen is None:
+            failures.append("the study chose no fast point (presets.fast is null)")
+        else:
+            failures += check_point(fast, chosen["options"], f"--preset fast (the study's {chosen['point']})")
         summary = open(os.path.join(fast, "summary.txt")).read()
-        speed = f"{study['presets']['fast']['speedup_vs_paper']:.2f}x the paper's speed"
+        speed = f"{(chosen or {}).get('speedup_vs_paper', float('nan')):.2f}x the paper's speed"
         if "preset fast" not in summary or speed not in summary:
             failures.append(f"summary.txt does not report the fast preset's measured '{speed}':\n{summary[-600:]}")
         accurate = os.path.join(work, "accurate")
         run(common + ["--preset", "accurate", "--steps", "7", "--run-dir", accurate], os.path.join(work, "log.accurate"))
-        want = {"demTimeStep": "7.5e-06", "demStepsPerCfdStep": "7", "voidageMethod": "divided", "voidageSmoothingLength": "0.002"}
-        for name, value in want.items():
-            if entry(accurate, name) != value:
-                failures.append(f"--preset accurate --steps 7: {name} is {entry(accurate, name)}, not {value}")
-        mesh = open(os.path.join(accurate, "system", "blockMeshDict")).read()
-        if "(24 10 1)" not in mesh:
-            failures.append("--preset accurate: the mesh has not 24 radial cells (blocks (24 10 1))")
+        # the reference's options, the coupling interval replaced by the explicit --steps 7
+        words = study["presets"]["accurate"]["options"].split()
+        pairs = dict(zip(words[::2], words[1::2]))
+        pairs["--steps"] = "7"
+        failures += check_point(accurate, " ".join(f"{k} {v}" for k, v in pairs.items()), "--preset accurate --steps 7")
     for f in failures:
         print("FAIL: " + f)
     print(f"preset_run: {'ok' if not failures else str(len(failures)) + ' failures'}")
