@@ -246,19 +246,28 @@ def presets(ok, floor, paper_cost, ref_costs):
     accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics
     (not MODEL_CHOICES) whose Cv(t) and exact circulation time are within FAST_FLOORS noise floors of
     the reference. Within one floor (the issue's rule) no point is, on both (a single seed per point
-    cannot resolve errors below about two floors); the issue's target, 3x cheaper than paper, is
-    reported as measured."""
+    cannot resolve errors below about two floors). When no point is within FAST_FLOORS floors either
+    (the paper's settings themselves are not: since 2026-12-20 the centre voidage on the cases' grid
+    puts Cv 4 floors from the reference), fast is the cheapest point that is cheaper than the paper's
+    and no further from the reference than the paper's point plus one floor, on both: the paper's
+    answer for less. The issue's target, 3x cheaper than paper, is reported as measured."""
     def entry(r):
         return {"point": r["point"], "options": r["options"], "cpu_s": r["cpu_s"], "speedup_vs_paper": r["speedup_vs_paper"],
                 "errors": {k: r[k] for k in QUANTITIES}, "errors_in_floors": {k: r[k] / floor[k] for k in QUANTITIES if floor.get(k)}}
     if not floor:  # one reference seed (--quick): no floor, no fast preset
         return {"rule_fast": "no noise floor with one reference seed", "fast": None, "paper": None, "accurate": None,
                 "fast_target_3x_met": False}
-    near = [r for r in ok if r["point"] not in MODEL_CHOICES and r["cv"] <= FAST_FLOORS * floor["cv"]
-            and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
-    fast = min(near, key=lambda r: r["cpu_s"]) if near else None
+    numerics = [r for r in ok if r["point"] not in MODEL_CHOICES]
+    near = [r for r in numerics if r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
     paper = next((r for r in ok if r["point"] == "paper"), None)
-    return {"rule_fast": f"cheapest with cv and circ_exact within {FAST_FLOORS:g} noise floors",
+    rule = f"cheapest with cv and circ_exact within {FAST_FLOORS:g} noise floors of the reference"
+    if not near and paper:
+        near = [r for r in numerics if r["point"] != "paper" and r["cpu_s"] < paper["cpu_s"]
+                and all(r[k] <= paper[k] + floor[k] for k in ("cv", "circ_exact"))]
+        rule = (f"no point within {FAST_FLOORS:g} noise floors of the reference (the paper's settings neither): the cheapest "
+                "cheaper than paper with cv and circ_exact at most one noise floor above the paper point's")
+    fast = min(near, key=lambda r: r["cpu_s"]) if near else None
+    return {"rule_fast": rule,
             "fast": entry(fast) if fast else None, "paper": entry(paper) if paper else None,
             "accurate": {"options": " ".join(REFERENCE), "cpu_s": float(np.mean(ref_costs)),
                          "speedup_vs_paper": paper_cost / float(np.mean(ref_costs)), "errors": "the reference (noise floor)"},
