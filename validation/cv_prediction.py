@@ -71,7 +71,7 @@ def short_run(folder):
     cone). A folder given with --short-run that has no stamp is used as it is."""
     stamp = os.path.join(folder, "cv_prediction_run_version.json")
     made = json.load(open(stamp)) if os.path.exists(stamp) else None
-    if folder == SHORT_RUN and made != runs.RUN_VERSION or not os.path.exists(os.path.join(folder, "summary.txt")):
+    if (folder == SHORT_RUN and made != runs.RUN_VERSION) or not os.path.exists(os.path.join(folder, "summary.txt")):
         from paper import paper_runs as pr
         if os.path.exists(stamp):
             os.remove(stamp)

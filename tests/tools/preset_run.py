@@ -2,9 +2,9 @@
 """--preset of the coupled RFB driver: `--preset fast` writes the settings of the study's fast
 point (validation/results/work_precision/work_precision.json, presets.fast.options) into the case
 (couplingProperties, the mesh), so that the driver's preset cannot drift from what the study
-chose, and the study's measured speed and errors into summary.txt; an explicit option wins over the preset (`--preset accurate --steps 7`: the
-accurate preset's 24 radial cells and divided voidage, but 7 steps). Short runs (3 ms) from a bed
-spun up for 0.1 s in a temporary folder."""
+chose, and the study's measured speed and errors into summary.txt; an explicit option wins over
+the preset (`--preset accurate --steps 7`: the reference's 24 radial cells and divided, smoothed
+voidage, but 7 steps). Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
 import json
 import os
 import re
