@@ -27,7 +27,8 @@ def row(G, multiple, folder):
     data, _ = pr.coating(folder)
     exact, paper = pr.circulation_times(folder)
     return [G, multiple, pr.case_value(folder, "superficialVelocity"), op["drop_over_weight"],
-            op["drop_over_turning_load"], op["lead"], op["near_filter_max"], op["bubble_share"], float(data["Cv"][-1]), float(data["uncoatedFraction"][-1]),
+            op["drop_over_turning_load"], op["lead"], op["near_filter_max"], op["bubble_share"],
+            float(data["Cv"][-1]), float(data["uncoatedFraction"][-1]),
             exact, paper["mean_s"], paper["mean_s"] / pr.period(folder)]
 
 
