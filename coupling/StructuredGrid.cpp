@@ -42,6 +42,11 @@ GradedAxis GradedAxis::graded(double lo, double hi, int cells, double ratio)
 int GradedAxis::locate(double coordinate) const
 {
     const double lo = faces_.front(), hi = faces_.back();
+    if (periodic_ && std::isfinite(coordinate) && (coordinate < lo || coordinate > hi)) {
+        const double length = hi - lo;
+        coordinate = lo + (coordinate - lo) - length * std::floor((coordinate - lo) / length);
+        if (!(coordinate < hi)) coordinate = lo;  // rounding of a point a whole length away
+    }
     if (!(coordinate >= lo && coordinate <= hi)) return -1;  // also rejects NaN
     const int n = cells();
     if (coordinate == hi) return n - 1;

@@ -3,7 +3,10 @@
 //
 // Conventions, the same on every rank: a point on an interior face belongs to the cell above
 // it; a point on the last face of an axis belongs to the last cell; a point outside is -1
-// (counted by the caller, never dropped silently).
+// (counted by the caller, never dropped silently). A periodic axis (the slices' cyclic front and
+// back) has no outside: a coordinate beyond one end is taken modulo the axis' length, so that a
+// piece of a particle that crosses the periodic face is deposited in the cells on the other side,
+// as LIGGGHTS sees the particle's image there.
 #pragma once
 
 #include <vector>
@@ -22,11 +25,19 @@ public:
 
     int cells() const { return static_cast<int>(faces_.size()) - 1; }
     double face(int i) const { return faces_[i]; }
-    int locate(double coordinate) const;  // -1 outside [first face, last face]
+    int locate(double coordinate) const;  // -1 outside [first face, last face] unless periodic
+    // The axis wraps: locate takes a coordinate outside modulo (last face - first face).
+    GradedAxis& setPeriodic(bool periodic)
+    {
+        periodic_ = periodic;
+        return *this;
+    }
+    bool periodic() const { return periodic_; }
 
 private:
     std::vector<double> faces_;
     bool uniform_ = false;
+    bool periodic_ = false;
 };
 
 // An interior (or periodic) face between two cells: its area over the distance between the

@@ -137,6 +137,14 @@ add_test(NAME packed_annulus_steady_state_does_not_depend_on_the_time_step
           --solver $<TARGET_FILE:cfdDemFoam>)
 set_tests_properties(packed_annulus_steady_state_does_not_depend_on_the_time_step PROPERTIES LABELS integration TIMEOUT 900)
 
+# The divided voidage on a periodic slice: every cell's solid volume is the particles' parts with
+# the ones beyond the cyclic front and back wrapped to the other side, none outside the mesh
+# (tests/tools/periodic_slice_voidage.py; the parts were lost there before, 6 % of a slice's solid).
+add_test(NAME divided_voidage_wraps_parts_across_the_periodic_faces
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/periodic_slice_voidage.py
+          --solver $<TARGET_FILE:cfdDemFoam> --blockmesh ${RFB_OPENFOAM_BLOCKMESH})
+set_tests_properties(divided_voidage_wraps_parts_across_the_periodic_faces PROPERTIES LABELS integration TIMEOUT 300)
+
 # --vessel-wall mesh|primitive of the RFB driver: the DEM wall fixes each asks for, every particle
 # kept (tests/tools/vessel_wall_run.py).
 add_test(NAME rfb_driver_vessel_wall_mesh_replaces_the_primitive

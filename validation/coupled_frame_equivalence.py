@@ -129,7 +129,7 @@ def main():
     os.replace(os.path.join(d, stem + ".csv.tmp"), os.path.join(d, stem + ".csv"))
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
               "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor, "seeds": seeds,
-              "voidage": a.voidage, "run_version": pr.RUN_VERSION, "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
+              "voidage": a.voidage, "run_version": pr.runs.run_version(["--voidage", a.voidage]), "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
               "quick": a.quick, "items": items}
     with open(os.path.join(d, stem + ".json.tmp"), "w") as f:
         json.dump(result, f, indent=1)

@@ -24,7 +24,7 @@ Output: validation/results/work_precision/ (work_precision.csv, work_precision.m
 work_precision.json with the command, commit, date and run version, wp_<quantity>.png: cost
 against error with the Pareto front marked).
 Runs are reused when done (results/ and summary.txt of the run folder, same options and
-rfbcoating.runs.RUN_VERSION), so the study continues where it stopped. Runs on several ranks go
+rfbcoating.runs.run_version), so the study continues where it stopped. Runs on several ranks go
 alone, after the serial ones.
 
   validation/work_precision.py [--quick] [--end 1.8] [--jobs 2] [--points a,b,...]
@@ -100,7 +100,7 @@ def run(name, options, seed, end, base):
     lab = "--frame" in options and options[options.index("--frame") + 1] == "lab"
     command = [DRIVER, "--umf", "annulus", "--end", repr(end)] + ([] if lab else ["--restart", bed(seed)]) + options
     stamp = os.path.join(folder, "work_precision_options.json")
-    key = command[1:] + [runs.RUN_VERSION]  # a run of an older solver is made again
+    key = command[1:] + [runs.run_version(command)]  # a run of an older solver is made again
     if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp) and json.load(open(stamp)) == key:
         return folder
     os.makedirs(folder, exist_ok=True)
@@ -361,7 +361,7 @@ def main():
             plot(k, ok, floor, paper_cost, out)
     write_table(rows, floor, ref, os.path.join(out, "work_precision.md"))
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
-               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION,
+               "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION, "divided_voidage_version": runs.DIVIDED_VOIDAGE_VERSION,
                "end_s": end,
                "reference": {"options": " ".join(REFERENCE), "seeds": seeds, "cpu_s": ref_costs,
                              "values": {k: ref[k] for k in ("circ_paper", "circ_exact", "drop", "inner_radius")},

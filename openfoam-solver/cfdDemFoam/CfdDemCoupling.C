@@ -84,7 +84,7 @@ CfdDemCoupling::CfdDemCoupling
         FatalIOErrorInFunction(dict)
             << "voidageSmoothingLength " << smoothing << " must be >= 0 (m; 0: no smoothing)" << exit(FatalIOError);
     }
-    if (smoothing > 0) buildSmoother(dict.subDict("grid"), smoothing);
+    if (smoothing > 0) buildSmoother(smoothing);
 
     const word source(dict.get<word>("particles"));
     if (source == "frozen")
@@ -184,6 +184,7 @@ void CfdDemCoupling::report(Ostream& os, const volScalarField& voidage) const
 {
     os  << "voidage " << gMin(voidage.primitiveField()) << " to " << gMax(voidage.primitiveField())
         << ", particles " << globalParticles_ << " (outside mesh " << outsideParticles_ << ")"
+        << ", solid outside the mesh " << (particleVolume_ > 0 ? outsideVolume_/particleVolume_ : 0.0)
         << ", bounded cells " << boundedCells_ << ", solid volume error "
         << (volumeError_ < 0 ? word("n/a (bound bit)") : word(Foam::name(volumeError_)))
         << ", exchange imbalance " << lastImbalance_;

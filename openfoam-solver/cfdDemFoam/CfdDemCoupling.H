@@ -95,7 +95,8 @@ public:
 private:
     // the mesh as a structured grid (CfdDemCouplingGrid.C)
     void buildGrid(const dictionary& gridDict);
-    void buildSmoother(const dictionary& gridDict, scalar length);
+    void findPeriodicAxes(const dictionary& gridDict);  // sets periodic_ from the cyclic patches
+    void buildSmoother(scalar length);
     // the particle sources and the checks on the particles (CfdDemCouplingParticles.C)
     void startLiggghts(const dictionary& dict);  // liggghtsCoeffs: variables, files, the host
     void readFrozen(const fileName& file);
@@ -115,6 +116,7 @@ private:
     std::vector<rfb::Vector3> offsets_;
     scalar minVoidage_;
     std::unique_ptr<rfb::StructuredGrid> grid_;
+    bool periodic_[3];  // grid axes across the mesh's cyclic patches (Cartesian x y z; cylindrical: [2] axial)
     labelList localCellOfStructured_;
     std::vector<int> structuredOfLocal_;
     std::unique_ptr<rfb::VoidageSmoother> smoother_;  // voidageSmoothingLength > 0

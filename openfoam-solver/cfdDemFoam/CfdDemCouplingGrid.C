@@ -39,6 +39,7 @@ namespace Foam
 void CfdDemCoupling::buildGrid(const dictionary& gridDict)
 {
     const word type(gridDict.get<word>("type"));
+    findPeriodicAxes(gridDict);
     const pointField& points = mesh_.points();
     const boundBox box(points, true);
     const scalar tolerance = 1e-9*box.mag();
@@ -50,9 +51,9 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
         (
             new rfb::CartesianGrid
             (
-                rfb::GradedAxis(distinctValues(xs, tolerance)),
-                rfb::GradedAxis(distinctValues(ys, tolerance)),
-                rfb::GradedAxis(distinctValues(zs, tolerance))
+                rfb::GradedAxis(distinctValues(xs, tolerance)).setPeriodic(periodic_[0]),
+                rfb::GradedAxis(distinctValues(ys, tolerance)).setPeriodic(periodic_[1]),
+                rfb::GradedAxis(distinctValues(zs, tolerance)).setPeriodic(periodic_[2])
             )
         );
     }
@@ -94,7 +95,7 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
             (
                 cfdDemTools::toRfb(origin), cfdDemTools::toRfb(axis), cfdDemTools::toRfb(e1),
                 rfb::GradedAxis(distinctValues(rs, tolerance)), nTheta,
-                rfb::GradedAxis(distinctValues(zs, tolerance))
+                rfb::GradedAxis(distinctValues(zs, tolerance)).setPeriodic(periodic_[2])
             )
         );
     }
@@ -132,10 +133,12 @@ void CfdDemCoupling::buildGrid(const dictionary& gridDict)
     Info<< "cfdDemFoam: " << type << " grid of " << nStructured << " cells matches the mesh" << endl;
 }
 
-void CfdDemCoupling::buildSmoother(const dictionary& gridDict, scalar length)
+void CfdDemCoupling::findPeriodicAxes(const dictionary& gridDict)
 {
-    // periodic grid axes from the mesh's cyclic patches (the slices' front and back)
-    bool periodic[3] = {false, false, false};
+    // periodic grid axes from the mesh's cyclic patches (the slices' front and back): the grid
+    // wraps a coordinate across them, so that the divided voidage's parts of a particle at a
+    // periodic face and the smoother's flux reach the cells on the other side
+    for (bool& p : periodic_) p = false;
     const bool cylindrical = gridDict.get<word>("type") == "cylindrical";
     vector axis(cylindrical ? gridDict.get<vector>("axis") : vector(0, 0, 1));
     axis /= mag(axis);
@@ -152,14 +155,18 @@ void CfdDemCoupling::buildSmoother(const dictionary& gridDict, scalar length)
         else { for (int d = 0; d < 3; ++d) if (mag(n[d]) > 0.99) across = d; }
         if (across < 0)
         {
-            FatalErrorInFunction
-                << "voidageSmoothingLength: the cyclic patch " << patch.name() << " (normal " << n
-                << ") is not across an axis of the " << gridDict.get<word>("type") << " grid: the smoothing "
-                << "would not know where the volume goes" << exit(FatalError);
+            FatalIOErrorInFunction(gridDict)
+                << "the cyclic patch " << patch.name() << " (normal " << n << ") is not across an axis of the "
+                << gridDict.get<word>("type") << " grid: the voidage would not know where a particle's volume "
+                << "goes across it" << exit(FatalIOError);
         }
-        periodic[across] = true;
+        periodic_[across] = true;
     }
-    smoother_.reset(new rfb::VoidageSmoother(*grid_, length, periodic));
+}
+
+void CfdDemCoupling::buildSmoother(scalar length)
+{
+    smoother_.reset(new rfb::VoidageSmoother(*grid_, length, periodic_));
     Info<< "cfdDemFoam: voidage smoothed over " << length << " m (" << smoother_->steps()
         << " diffusion steps per coupling step, the whole grid on every rank)" << endl;
 }

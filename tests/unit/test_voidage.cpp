@@ -43,6 +43,18 @@ TEST(GradedAxis, faces_follow_conventions)
     EXPECT_EQ(axis.locate(std::nan("")), -1);
 }
 
+TEST(GradedAxis, a_periodic_axis_wraps_what_lies_beyond_its_ends)
+{
+    rfb::GradedAxis axis = rfb::GradedAxis::uniform(-0.003, 0.003, 2);
+    axis.setPeriodic(true);
+    EXPECT_EQ(axis.locate(-0.0031), 1);  // 0.1 mm beyond the first face: the last cell
+    EXPECT_EQ(axis.locate(0.0031), 0);   // beyond the last face: the first cell
+    EXPECT_EQ(axis.locate(0.003), 1);    // the last face itself stays in the last cell
+    EXPECT_EQ(axis.locate(0.0149), 1);   // two lengths away and more
+    EXPECT_EQ(axis.locate(std::nan("")), -1);
+    EXPECT_EQ(axis.locate(INFINITY), -1);
+}
+
 TEST(GradedAxis, grading_ratio_and_faces_match_blockmesh_convention)
 {
     const rfb::GradedAxis axis = rfb::GradedAxis::graded(0.02, 0.06, 12, 0.5);
@@ -134,4 +146,34 @@ TEST(Voidage, lower_bound_is_counted_when_it_bites)
     EXPECT_EQ(field.boundedCells, 1);
     EXPECT_DOUBLE_EQ(field.voidage[0], 0.6);
     EXPECT_NEAR(field.voidage[1], 0.9, 1e-12);
+}
+
+// The periodic slice (6 mm deep, cyclic front and back, one axial cell as in the cases): the
+// divided parts of a particle at the periodic face go to the cells on the other side. Before the
+// grid wrapped its axial coordinate they fell outside the mesh, 6 % of the slice's solid volume
+// (a packed bed then looked 6 % looser to the gas: docs/verification-coupling.md).
+TEST(Voidage, divided_parts_across_a_periodic_face_stay_in_the_slice)
+{
+    const Vector3 atFace{0.055, 0.0028, 0.0};  // 0.2 mm inside the back face, radius 1 mm
+    const std::vector<Vector3> centres{atFace};
+    const std::vector<double> radii{0.001};
+    const double volume = 4.0 / 3.0 * M_PI * 1e-9;
+    for (const bool periodic : {false, true}) {
+        rfb::GradedAxis axial = rfb::GradedAxis::uniform(-0.003, 0.003, 2);
+        axial.setPeriodic(periodic);
+        const rfb::CylindricalGrid slice({0, 0, 0}, {0, 1, 0}, {1, 0, 0}, rfb::GradedAxis::graded(0.02, 0.06, 12, 0.5),
+                                         30, axial);
+        rfb::SolidVolumeTally tally;
+        depositSolidVolume(slice, rfb::VoidageMethod::Divided, centres, radii, tally);
+        const double inCells = std::accumulate(tally.solidVolume.begin(), tally.solidVolume.end(), 0.0);
+        EXPECT_NEAR(inCells + tally.outsideVolume, volume, 1e-12 * volume);
+        if (periodic) {
+            EXPECT_EQ(tally.outsideParts, 0);
+            // the parts beyond the back face are in the front axial cell
+            const int front = slice.locate({atFace.x, -0.0029, atFace.z});
+            EXPECT_GT(tally.solidVolume[front], 0.0);
+        } else {
+            EXPECT_GT(tally.outsideParts, 0);  // counted, as a wall would have them
+        }
+    }
 }

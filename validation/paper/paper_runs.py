@@ -66,7 +66,7 @@ def _run_case(name, driver, options, quick):
     folder = run_folder(name, quick)
     stamp = os.path.join(folder, "paper_run_options.json")
     if os.path.exists(os.path.join(folder, "summary.txt")) and os.path.exists(stamp):
-        if json.load(open(stamp)) == options + [RUN_VERSION]:
+        if json.load(open(stamp)) == options + [runs.run_version(options)]:
             print(f"paper: {name}: complete, reused ({folder})", flush=True)
             return folder
     if os.path.exists(stamp):
@@ -75,13 +75,13 @@ def _run_case(name, driver, options, quick):
     # a run started with these options that stopped (killed, out of time) continues from its last
     # checkpoint (docs/checkpoints.md); the driver refuses it if its case files differ
     begun = os.path.join(folder, "paper_run_started.json")
-    if (os.path.exists(begun) and json.load(open(begun)) == options + [RUN_VERSION]
+    if (os.path.exists(begun) and json.load(open(begun)) == options + [runs.run_version(options)]
             and os.path.exists(os.path.join(folder, "checkpoints", "latest"))):
         command.append("--resume")
     else:
         os.makedirs(folder, exist_ok=True)
         with open(begun + ".tmp", "w") as f:
-            json.dump(options + [RUN_VERSION], f)
+            json.dump(options + [runs.run_version(options)], f)
         os.replace(begun + ".tmp", begun)
     print("paper: " + " ".join(command), flush=True)
     started = datetime.datetime.now()
@@ -101,7 +101,7 @@ def _run_case(name, driver, options, quick):
         sys.exit(f"paper: the run {name} failed or stopped: see {folder}; run the script again to continue it "
                  "from its last checkpoint")
     with open(stamp + ".tmp", "w") as f:
-        json.dump(options + [RUN_VERSION], f)
+        json.dump(options + [runs.run_version(options)], f)
     os.replace(stamp + ".tmp", stamp)
     print(f"paper: {name} took {(datetime.datetime.now() - started).total_seconds():.0f} s", flush=True)
     return folder
