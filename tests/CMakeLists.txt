@@ -54,6 +54,12 @@ add_test(NAME rfb_umf_from_pressure_ramp_matches_packed_annulus
           --run-dir ${CMAKE_BINARY_DIR}/validation/rfb_umf_ramp)
 set_tests_properties(rfb_umf_from_pressure_ramp_matches_packed_annulus PROPERTIES LABELS validation TIMEOUT 3600)
 
+# The voidage kernels against the exact cell voidage of a bed spun up 0.1 s, on the cases' radial
+# grid: divided nearer the exact one than centre, the solid kept (validation/voidage_kernels.py).
+add_test(NAME voidage_kernels_against_the_exact_cell_voidage
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/voidage_kernels.py --quick)
+set_tests_properties(voidage_kernels_against_the_exact_cell_voidage PROPERTIES LABELS validation TIMEOUT 900)
+
 # The paper's figures (validation/paper/) and the table of their operating points: quick mode,
 # 0.6 s runs that check the pipeline end to end (runs, readers, plots, results); the trends are
 # asserted by the full runs only. Fig. 9 runs two seeds per velocity, so that the seed runs and the
