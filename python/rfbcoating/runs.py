@@ -13,7 +13,8 @@ REPOSITORY = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__fil
 # validation scripts that reuse complete runs (validation/paper/, work_precision.py, cv_prediction.py)
 # stamp their runs with it and make an older run again, and their results record it.
 RUN_VERSION = "issue7-4"  # 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
-# What changed for the divided voidage only (the centre method's runs are the same to the bit):
+# What changed for the divided voidage only (the centre method puts each whole particle in the cell
+# of its centre, which the solver remaps into the box: its runs are unchanged):
 # 2: its parts across a periodic face wrap to the other side; before, they fell outside the mesh
 # and a slice lost 6 % of its solid volume (2026-12-22, docs/verification-coupling.md).
 DIVIDED_VOIDAGE_VERSION = "divided-2"

@@ -138,5 +138,15 @@ class CirculationTimes(unittest.TestCase):
         self.assertEqual(paper["particles"], 2)
 
 
+
+class RunVersion(unittest.TestCase):
+    def test_divided_runs_carry_the_divided_voidage_version_and_centre_runs_do_not(self):
+        self.assertEqual(runs.run_version(["--umf", "annulus", "--voidage", "centre"]), runs.RUN_VERSION)
+        self.assertEqual(runs.run_version(["--end", "1.8"]), runs.RUN_VERSION)
+        divided = runs.run_version(["--voidage", "divided", "--voidage-smoothing", "0.002"])
+        self.assertEqual(divided, runs.RUN_VERSION + "+" + runs.DIVIDED_VOIDAGE_VERSION)
+        # a value "divided" of another option is not the voidage
+        self.assertEqual(runs.run_version(["--run-dir", "divided"]), runs.RUN_VERSION)
+
 if __name__ == "__main__":
     unittest.main()
