@@ -55,13 +55,14 @@ dem_numerics_finish() {
 # --preset fast|paper|accurate: the numerics of the work-precision study (validation/work_precision.py,
 # its result validation/results/work_precision/work_precision.json, docs/work-precision.md).
 # preset_defaults ARGS... (call it after the driver's defaults, before its option parse) sets the
-# defaults of demDt, steps, radialCells, voidage and smoothing from the preset named in ARGS, so that
+# defaults of kn, demDt, steps, radialCells, voidage and smoothing from the preset named in ARGS, so that
 # an option given on the command line still wins; preset_report FILE appends to FILE (summary.txt)
 # what the study measured for the preset.
 preset=paper
 PRESETS_USAGE="  --preset fast|paper|accurate  numerics from the work-precision study (default paper; docs/work-precision.md):
                      paper: Table 2 (DEM step 1.5e-5 s, 10 DEM steps per CFD step, 12 radial cells,
-                       centre voidage); fast: DEM step 3e-5 s (T_d/7), 5 steps per CFD step;
+                       centre voidage); fast: softer springs k_n 300 N/m at the same restitution,
+                       DEM step 6.12e-5 s (the paper's dt / T_d), 2 DEM steps per CFD step;
                        accurate: DEM step 7.5e-6 s, 5 steps per CFD step, 24 radial cells, divided
                        voidage smoothed over 2 mm; explicit options override the preset's"
 preset_defaults() {
@@ -69,7 +70,7 @@ preset_defaults() {
     for arg in "$@"; do [[ "$prev" == --preset ]] && preset="$arg"; prev="$arg"; done
     case "$preset" in
         paper) ;;
-        fast) demDt=3e-05 steps=5 ;;
+        fast) kn=300 demDt=6.12e-05 steps=2 ;;
         accurate) demDt=7.5e-06 steps=5 radialCells=24 voidage=divided smoothing=0.002 ;;
         *) die "--preset must be fast, paper or accurate, got '$preset'" ;;
     esac
