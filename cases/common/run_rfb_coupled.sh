@@ -222,8 +222,11 @@ case "$umf" in
     wenyu) umfArgs=(--umf wenyu) ;;
     ramp)
         # v2: measured with the harmonic face conductance of the pressure equation (2026-12-20: the
-        # packed branch went from 0.92 to 0.98 of Ergun); an earlier entry is measured again
-        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/v2-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
+        # packed branch went from 0.92 to 0.98 of Ergun); an earlier entry is measured again. v3 for
+        # the divided voidage: its parts at the slice's periodic faces kept (2026-12-22; 6 % of the
+        # solid was lost before, docs/verification-coupling.md)
+        umfVersion=v2; [[ "$voidage" == divided ]] && umfVersion=v3
+        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/$umfVersion-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
         [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
         awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && umfCache+="-smooth$smoothing"
         # one measurement per cache entry: a second run that needs it waits for the first's
