@@ -52,11 +52,17 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
         routedIndex_[i] = routed++;
         records.insert(records.end(), {double(cell), s[3], s[4], s[5], s[6], s[0], s[1], s[2]});
         destinations.push_back(ownerOfStructured_[cell]);
-        // the voidage kernel of coupling/Voidage.h; each piece goes to the rank owning its cell
+        // the voidage kernel of coupling/Voidage.h; each piece goes to the rank owning its cell.
+        // A sphere's 24 divided parts mostly share one to four cells: the parts of one cell are
+        // sent as one piece, which cuts what the router moves several times over
         rfb::particleVolumeParts(*grid_, method, centre, 0.5*s[6], pieces);
+        const size_t first = parts.size();
         for (const rfb::VolumePart& piece : pieces)
         {
             if (piece.cell < 0) { outsideVolume += piece.volume; continue; }  // counted, not lost
+            size_t k = first;
+            while (k < parts.size() && parts[k] != double(piece.cell)) k += 2;
+            if (k < parts.size()) { parts[k + 1] += piece.volume; continue; }
             parts.insert(parts.end(), {double(piece.cell), piece.volume});
             partDestinations.push_back(ownerOfStructured_[piece.cell]);
         }
