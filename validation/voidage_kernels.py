@@ -33,7 +33,7 @@ import sys
 import numpy as np
 
 from rfbcoating import runs
-from rfbcoating.bed import analyse_bed, sphere_samples
+from rfbcoating.bed import analyse_bed, divided_part_offsets, sphere_samples
 from rfbcoating.liggghts import read_dump
 from rfbcoating.testing import spun_up_bed, work_folder
 
@@ -41,18 +41,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), 
 R, FILTER, DEPTH, RHO, MU, U0 = 0.06, 0.02, 0.006, 1.205, 1.8e-5, 1.0
 
 
-def divided_offsets():
-    """The 24 part centroids of a unit sphere (coupling/Voidage.cpp's definition)."""
-    offsets = []
-    for shell in range(3):
-        a, b = (shell / 3) ** (1 / 3), ((shell + 1) / 3) ** (1 / 3)
-        s = 3 / 8 * (b ** 4 - a ** 4) / (b ** 3 - a ** 3)
-        offsets += [(s if o & 1 else -s, s if o & 2 else -s, s if o & 4 else -s) for o in range(8)]
-    return np.array(offsets)
-
-
 KERNELS = {"exact": lambda: np.array(sphere_samples(20)), "centre": lambda: np.zeros((1, 3)),
-           "divided": divided_offsets}
+           "divided": divided_part_offsets}
 
 
 def radial_faces(cells, grading):

@@ -28,6 +28,18 @@ def sphere_samples(n=10):
     return pts[(pts ** 2).sum(axis=1) <= 1.0]
 
 
+def divided_part_offsets():
+    """The 24 part centroids of a unit sphere of the divided voidage (coupling/Voidage.cpp: 3
+    equal-volume shells x 8 octants, each part 1/24 of the sphere), written out here from their
+    definition, so that the checks in Python do not take them from the code they check."""
+    offsets = []
+    for shell in range(3):
+        a, b = (shell / 3) ** (1 / 3), ((shell + 1) / 3) ** (1 / 3)
+        s = 3 / 8 * (b ** 4 - a ** 4) / (b ** 3 - a ** 3)
+        offsets += [(s if o & 1 else -s, s if o & 2 else -s, s if o & 4 else -s) for o in range(8)]
+    return np.array(offsets)
+
+
 def radial_profile(x, z, radius, depth, R, width):
     """Bin edges and solid fraction per annular bin from the axis to R."""
     edges = np.arange(0.0, R + 0.5 * width, width)

@@ -22,23 +22,13 @@ import sys
 
 import numpy as np
 
+from rfbcoating.bed import divided_part_offsets
 from rfbcoating.openfoam import read_field
 from rfbcoating.testing import make_annulus_case, run_logged as run, work_folder
 
 FILTER, R, DEPTH, NR, GRADING, NTHETA, NZ = 0.02, 0.06, 0.006, 12, 0.5, 30, 2
 D = 0.002
 DT = 1e-4
-
-
-def divided_offsets():
-    """The 24 part centroids of a unit sphere (coupling/Voidage.cpp: 3 equal-volume shells x 8
-    octants), written out again here from their definition."""
-    offsets = []
-    for shell in range(3):
-        a, b = (shell / 3) ** (1 / 3), ((shell + 1) / 3) ** (1 / 3)
-        s = 3 / 8 * (b ** 4 - a ** 4) / (b ** 3 - a ** 3)
-        offsets += [(s if o & 1 else -s, s if o & 2 else -s, s if o & 4 else -s) for o in range(8)]
-    return np.array(offsets)
 
 
 def radial_faces():
@@ -113,7 +103,7 @@ def check(case, end, log, centres):
     part = math.pi / 6 * D ** 3 / 24
     expected = {}
     for centre in centres:
-        for cell in cell_index(centre + 0.5 * D * divided_offsets()):
+        for cell in cell_index(centre + 0.5 * D * divided_part_offsets()):
             expected[cell] = expected.get(cell, 0.0) + part
     failures = []
     cells = cell_index(C)
