@@ -137,6 +137,14 @@ add_test(NAME packed_annulus_steady_state_does_not_depend_on_the_time_step
           --solver $<TARGET_FILE:cfdDemFoam>)
 set_tests_properties(packed_annulus_steady_state_does_not_depend_on_the_time_step PROPERTIES LABELS integration TIMEOUT 900)
 
+# Cells smaller than the particles (the frozen packed annulus on 48 radial cells): the voidage <= 0
+# stop and the nearly-full-cell warning name voidageSmoothingLength, a floating-point trap carries
+# the same note, and smoothing over one diameter lets the run end (tests/tools/small_cells_messages.py).
+add_test(NAME small_cells_are_named_and_smoothing_cures_them
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/small_cells_messages.py
+          --solver $<TARGET_FILE:cfdDemFoam>)
+set_tests_properties(small_cells_are_named_and_smoothing_cures_them PROPERTIES LABELS integration TIMEOUT 900)
+
 # The divided voidage on a periodic slice: every cell's solid volume is the particles' parts with
 # the ones beyond the cyclic front and back wrapped to the other side, none outside the mesh
 # (tests/tools/periodic_slice_voidage.py; the parts were lost there before, 6 % of a slice's solid).

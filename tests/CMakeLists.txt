@@ -60,6 +60,12 @@ add_test(NAME voidage_kernels_against_the_exact_cell_voidage
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/voidage_kernels.py --quick)
 set_tests_properties(voidage_kernels_against_the_exact_cell_voidage PROPERTIES LABELS validation TIMEOUT 900)
 
+# The frozen packed annulus against Ergun on the cases' grid, centre and divided, unsmoothed and
+# smoothed over 2 mm: every run ends, and smoothing lowers the ratio (validation/packed_annulus_ergun.py).
+add_test(NAME packed_annulus_smoothing_lowers_the_ergun_ratio
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/packed_annulus_ergun.py --quick)
+set_tests_properties(packed_annulus_smoothing_lowers_the_ergun_ratio PROPERTIES LABELS validation TIMEOUT 900)
+
 # The paper's figures (validation/paper/) and the table of their operating points: quick mode,
 # 0.6 s runs that check the pipeline end to end (runs, readers, plots, results); the trends are
 # asserted by the full runs only. Fig. 9 runs two seeds per velocity, so that the seed runs and the

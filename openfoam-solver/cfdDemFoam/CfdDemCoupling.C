@@ -40,6 +40,7 @@ CfdDemCoupling::CfdDemCoupling
     lastImbalance_(0),
     largestCourant_(0),
     warnedOutside_(false),
+    warnedNearlyFull_(false),
     particleVolume_(0),
     outsideVolume_(0),
     volumeError_(0),

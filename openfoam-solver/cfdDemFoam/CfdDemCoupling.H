@@ -145,6 +145,8 @@ private:
     scalar lastImbalance_;
     scalar largestCourant_;  // the gas Courant number, largest so far
     bool warnedOutside_;     // the warning about particles outside the mesh was given
+    bool warnedNearlyFull_;  // the warning about a cell voidage below any packing was given
+    void checkNearlyFullCells(scalar lowest);  // that warning, and the note of a floating-point stop
     std::string courantNote() const;  // for the checks' messages
     scalar particleVolume_, outsideVolume_, volumeError_;
     scalar demSeconds_, couplingSeconds_;

@@ -4,8 +4,10 @@
 #include "CfdDemCoupling.H"
 
 #include <chrono>
+#include <sstream>
 
 #include "CfdDemCouplingTools.H"
+#include "FloatingPointReport.H"
 #include "LiggghtsHost.H"
 #include "MomentumExchange.h"
 #include "ParticleRouter.h"
@@ -117,6 +119,36 @@ void CfdDemCoupling::locateAndRoute(const volVectorField& U)
     }
 }
 
+void CfdDemCoupling::checkNearlyFullCells(const scalar lowest)
+{
+    // No packing of equal spheres is denser than voidage 0.26 (face-centred cubic), but the
+    // kernels do put more solid than that into a cell smaller than a particle's reach: the cases'
+    // 2.3 mm wall cell holds eps 0.127 at the start of every RFB run with the paper's centre
+    // voidage (validation/results/stability_map, the 10 G bed), a harmless artifact the bed
+    // loosens within 0.02 s. Far below it the drag, as 1/eps^3 (Ergun, eq. 5), is hundreds of
+    // times the bulk's and can blow the gas solve up: the frozen packed annulus on 48 radial cells
+    // with voidageMethod divided reaches eps 0.011 and traps at the fourth step
+    // (validation/packed_annulus_ergun.py --study). Below 0.05, clear of the cases' 0.127, say so
+    // once, and in the trap's message.
+    static constexpr scalar nearlyFull = 0.05;
+    if (lowest >= nearlyFull)
+    {
+        rfb::setFloatingPointNote("");
+        return;
+    }
+    std::ostringstream note;
+    note << "the lowest cell voidage was " << lowest << " at t = " << mesh_.time().timeName() << " s (voidageMethod "
+         << voidageMethod_ << "), far below any packing of spheres (0.26): cells smaller than the particles; a "
+         << "voidageSmoothingLength of about one particle diameter or larger cells cure it, a bound minVoidage hides it.";
+    rfb::setFloatingPointNote(note.str().c_str());
+    if (!warnedNearlyFull_)
+    {
+        warnedNearlyFull_ = true;
+        WarningInFunction << note.str().c_str() << " (reported once; the progress lines give the lowest voidage)"
+                          << endl;
+    }
+}
+
 void CfdDemCoupling::updateVoidage(volScalarField& voidage)
 {
     // Voidage from the solid volume each cell received.
@@ -151,9 +183,10 @@ void CfdDemCoupling::updateVoidage(volScalarField& voidage)
             << "voidage <= 0 in " << returnReduce(empty, sumOp<label>()) << " cells (lowest " << gMin(eps)
             << ") at time " << mesh_.time().timeName() << ": the particle volume assigned to them (voidageMethod "
             << voidageMethod_ << ") exceeds their volume. The cells are too small for the particles; use larger "
-            << "cells, voidageMethod divided, or a bound minVoidage in couplingProperties" << courantNote().c_str()
-            << exit(FatalError);
+            << "cells, a voidageSmoothingLength of about one particle diameter, voidageMethod divided, or a bound "
+            << "minVoidage in couplingProperties" << courantNote().c_str() << exit(FatalError);
     }
+    checkNearlyFullCells(gMin(eps));
     voidage.correctBoundaryConditions();
     // sum over cells of (1 - eps) dV + volume outside the mesh = sum of particle volumes
     {

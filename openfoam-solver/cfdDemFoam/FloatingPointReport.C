@@ -14,6 +14,7 @@ namespace
 struct sigaction previous;
 const char* phase = "the set-up";
 char when[96] = "before the first time step";
+char note[416] = "";
 
 void report(int signal, siginfo_t* info, void* context)
 {
@@ -21,7 +22,7 @@ void report(int signal, siginfo_t* info, void* context)
     const char* parts[] = {"\ncfdDemFoam: floating-point exception (a NaN, an infinity or a division by zero) in ",
                            phase, ", ", when, ".\ncfdDemFoam: the run diverged there: the DEM time step against the "
                            "contact time, the CFD time step against the gas Courant number, or a voidage of 0 "
-                           "(set minVoidage) are the usual causes; RFB_FPE_TRACE=1 adds OpenFOAM's stack trace.\n"};
+                           "(set minVoidage) are the usual causes; RFB_FPE_TRACE=1 adds OpenFOAM's stack trace.\n", note};
     for (const char* p : parts) { if (::write(STDERR_FILENO, p, std::strlen(p)) < 0) break; }
     if (std::getenv("RFB_FPE_TRACE") && (previous.sa_flags & SA_SIGINFO) && previous.sa_sigaction)
     {
@@ -50,6 +51,13 @@ void setFloatingPointContext(const char* now, double time, long timeIndex)
 {
     phase = now;
     std::snprintf(when, sizeof(when), "time step %ld, t = %.9g s", timeIndex, time);
+}
+
+void setFloatingPointNote(const char* text)
+{
+    // "cfdDemFoam: " + text + newline, or nothing
+    if (!text || !*text) { note[0] = '\0'; return; }
+    std::snprintf(note, sizeof(note), "cfdDemFoam: %.400s\n", text);
 }
 
 } // namespace rfb

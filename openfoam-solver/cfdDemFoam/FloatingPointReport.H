@@ -24,6 +24,10 @@ void installFloatingPointReport();
 // What the step is doing now (a literal, kept by pointer) and its time and index.
 void setFloatingPointContext(const char* phase, double time, long timeIndex);
 
+// A line the report adds after its own (copied; truncated to 400 characters), for what the
+// solver knows makes an exception likely (CfdDemCoupling: nearly full cells); "" clears it.
+void setFloatingPointNote(const char* note);
+
 } // namespace rfb
 
 #endif
