@@ -6,7 +6,7 @@ uniform radial cells (0.83 mm, 0.42 d) at u0 = 1 m/s (validation/packed_annulus_
 --study found these runs stop):
   centre, unsmoothed   the run must stop with the FATAL voidage <= 0 error, which must name
                        voidageSmoothingLength among the cures;
-  divided, unsmoothed  cells below any packing (voidage < 0.2): the warning must be given once;
+  divided, unsmoothed  cells far below any packing (voidage < 0.05): the warning must be given once;
                        when the run then stops on a floating-point trap, the trap's message must
                        carry the same note (the lowest voidage and the cures);
   centre, smoothed over 2 mm (one particle diameter): the run must end (exit 0) without that
