@@ -18,10 +18,9 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "python"))  # this tree's package, whatever the site's .pth names
+from rfbcoating.testing import spun_up_bed, work_folder
 
-from rfbcoating.testing import spun_up_bed, work_folder  # noqa: E402
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 NOTE = "below any packing of spheres"
 
