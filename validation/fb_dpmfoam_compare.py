@@ -6,7 +6,8 @@ rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, th
 (rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json.
 
     validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2]
-    validation/fb_dpmfoam_compare.py --quick     # 40-step runs of both, the pipeline only (ctest)
+    validation/fb_dpmfoam_compare.py --quick     # 40-step runs of both, the pipeline only (ctest);
+                                                 # its spread: our run against itself, which must agree
 
 --spread RUN2: a second run of ours that differs from --ours only in the last bits (e.g. on 2
 ranks instead of 1), post-processed the same way into spread/ and compared with rfb-compare
@@ -78,6 +79,7 @@ def main():
                 "--coat-start", "0", "--no-post"],
               env=env()) != 0:
             sys.exit("fb_dpmfoam_compare.py: the DPMFoam quick run failed")
+        a.spread = a.spread or a.ours  # the spread pipeline on a run against itself: every metric must hold
     else:
         a.out = a.out or os.path.join(ROOT, "validation", "results", "fb-dpmfoam")
         coat = 0.8 if a.coat_start is None else a.coat_start
@@ -112,6 +114,8 @@ def main():
                            env=env())
         if spread_status not in (0, 1):
             sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread failed (%d)" % spread_status)
+        if a.quick and a.spread == a.ours and spread_status != 0:
+            sys.exit("fb_dpmfoam_compare.py: our quick run against itself differs (rfb-compare exit %d)" % spread_status)
     summaries = {}
     for name in ("ours", "dpmfoam"):
         with open(os.path.join(a.out, name + ".summary.json")) as f:
