@@ -5,14 +5,14 @@ on the FB slice: both runs' coating counted the same way from their particle pos
 rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, thinned), compare/
 (rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json.
 
-    validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2]
+    validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2[,RUN3...]]
     validation/fb_dpmfoam_compare.py --quick     # 40-step runs of both, the pipeline only (ctest);
                                                  # its spread: our run against itself, which must agree
 
---spread RUN2: a second run of ours that differs from --ours only in the last bits (e.g. on 2
-ranks instead of 1), post-processed the same way into spread/ and compared with rfb-compare
-(spread/compare/): the chaotic spread of one solver, against which the two solvers' differences
-are read (a bed that differs in the last bit differs in detail).
+--spread RUN2[,RUN3...]: more runs of ours that differ from --ours only in the last bits (e.g. on
+2 or 3 ranks instead of 1), each post-processed the same way into spread/oursK and compared with
+--ours by rfb-compare (spread/compareK/, K = 2, 3, ...): the chaotic spread of one solver, against
+which the two solvers' differences are read (a bed that differs in the last bit differs in detail).
 
 The runs themselves (full mode; each made when missing, DPMFoam resumable in pieces):
     cases/fb-paper/Allrun --reduced --ramp 0 --coat-start 0.8 --dump-every 100 --end 4 --run-dir RUN
@@ -64,7 +64,7 @@ def main():
     ap.add_argument("--until", type=float, help="end of the common window (default: the shorter run's end)")
     ap.add_argument("--out", default=None, help="default validation/results/fb-dpmfoam (quick: a temporary folder)")
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--spread", metavar="RUN2", help="a second run of ours (last-bit differences): its spread")
+    ap.add_argument("--spread", metavar="RUN2[,RUN3...]", help="more runs of ours (last-bit differences): their spread")
     a = ap.parse_args()
     work = None
     if a.quick:
@@ -89,16 +89,17 @@ def main():
                 sys.exit("fb_dpmfoam_compare.py: no run %s: make it with %s %s" % (run, what, run))
     # post.py runs in the case folder: the runs by absolute path
     a.ours, a.dpmfoam = os.path.abspath(a.ours), os.path.abspath(a.dpmfoam)
-    a.spread = a.spread and os.path.abspath(a.spread)
-    if a.spread and not os.path.isdir(a.spread):
-        sys.exit("fb_dpmfoam_compare.py: option --spread: no run %s" % a.spread)
+    spread = [os.path.abspath(run) for run in a.spread.split(",")] if a.spread else []
+    for run in spread:
+        if not os.path.isdir(run):
+            sys.exit("fb_dpmfoam_compare.py: option --spread: no run %s" % run)
     until = a.until or min(last_sample_time(a.ours, True), last_sample_time(a.dpmfoam, False),
-                           *([last_sample_time(a.spread, True)] if a.spread else []))
+                           *[last_sample_time(run, True) for run in spread])
     os.makedirs(a.out, exist_ok=True)
     cm_every = max(0.05, round(until / 10, 2))
     runs_to_post = [(a.ours, "ours", ["--liggghts"]), (a.dpmfoam, "dpmfoam", [])]
-    if a.spread:
-        runs_to_post.append((a.spread, os.path.join("spread", "ours2"), ["--liggghts"]))
+    for k, run in enumerate(spread, 2):
+        runs_to_post.append((run, os.path.join("spread", "ours%d" % k), ["--liggghts"]))
     for run, name, flag in runs_to_post:
         if sh([PY, os.path.join(CASE, "post.py"), run] + flag + ["--coat-start", repr(coat), "--until", repr(until),
               "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name)], env=env(), stdout=subprocess.DEVNULL) != 0:
@@ -107,15 +108,15 @@ def main():
                  "--out", os.path.join(a.out, "compare")], env=env())
     if status not in (0, 1):
         sys.exit("fb_dpmfoam_compare.py: rfb-compare failed (%d)" % status)
-    spread_status = None
-    if a.spread:
-        spread_status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"),
-                            os.path.join(a.out, "spread", "ours2"), "--out", os.path.join(a.out, "spread", "compare")],
-                           env=env())
-        if spread_status not in (0, 1):
-            sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread failed (%d)" % spread_status)
-        if a.quick and a.spread == a.ours and spread_status != 0:
-            sys.exit("fb_dpmfoam_compare.py: our quick run against itself differs (rfb-compare exit %d)" % spread_status)
+    spread_status = []
+    for k, run in enumerate(spread, 2):
+        spread_status.append(sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"),
+                                 os.path.join(a.out, "spread", "ours%d" % k), "--out",
+                                 os.path.join(a.out, "spread", "compare%d" % k)], env=env()))
+        if spread_status[-1] not in (0, 1):
+            sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread run %s failed (%d)" % (run, spread_status[-1]))
+        if a.quick and run == a.ours and spread_status[-1] != 0:
+            sys.exit("fb_dpmfoam_compare.py: our quick run against itself differs (rfb-compare exit %d)" % spread_status[-1])
     summaries = {}
     for name in ("ours", "dpmfoam"):
         with open(os.path.join(a.out, name + ".summary.json")) as f:
@@ -125,8 +126,8 @@ def main():
              "command": " ".join(["validation/fb_dpmfoam_compare.py"] + sys.argv[1:]),
              "ours_run": os.path.relpath(a.ours, ROOT), "dpmfoam_run": os.path.relpath(a.dpmfoam, ROOT),
              "window_s": [0.0, until], "coating_start_s": coat, "rfb_compare_exit": status}
-    if a.spread:
-        stamp.update({"spread_run": os.path.relpath(a.spread, ROOT), "spread_rfb_compare_exit": spread_status})
+    if spread:
+        stamp.update({"spread_runs": [os.path.relpath(run, ROOT) for run in spread], "spread_rfb_compare_exit": spread_status})
     with open(os.path.join(a.out, "stamp.json"), "w") as f:
         json.dump(stamp, f, indent=1)
     print("fb_dpmfoam_compare.py: report %s (rfb-compare exit %d: %s)" % (
