@@ -89,7 +89,7 @@ def main():
         sys.exit(f"packed annulus off Ergun by {100 * (point['ratio'] - 1):+.1f} % (tolerance {100 * a.tolerance:g} %)")
 
 
-def run_point(a, method, cells, grading, smoothing, keep=None):
+def run_point(a, method, cells, grading, smoothing):
     """One frozen-bed run: a dict with the ratio of the bed drop to Ergun, or `stopped` (the
     solver's last error line) when cfdDemFoam stops."""
     env = dict(os.environ, WM_PROJECT_DIR=a.project_dir)
@@ -99,14 +99,18 @@ def run_point(a, method, cells, grading, smoothing, keep=None):
     r_i, e, d = shape["r_in"], 1 - shape["plateau"], 2 * float(bed["radius"][0])
     point = {"voidage": method, "cells": cells, "grading": grading, "smoothing_m": smoothing, "u0": a.u0, "dt": a.dt,
              "r_in": r_i, "bulk_voidage": e, "particles": len(particles), "stopped": None}
-    work = keep or a.keep or tempfile.mkdtemp()
+    work = a.keep or tempfile.mkdtemp()
     try:
         case = os.path.join(work, "case")
         make_annulus_case(case, properties(method, smoothing, a.u0), particles, max(0.03, 300 * a.dt), a.dt,
                           ["--filter", str(a.filter), "--depth", str(a.depth), "--nr", str(cells), "--grading",
                            str(grading), "--periodic", "--nz", "1"], a.blockmesh, env)
-        result = subprocess.run([os.path.abspath(a.solver), "-case", case], env=env, capture_output=True, text=True,
-                                errors="replace", timeout=1800)
+        try:
+            result = subprocess.run([os.path.abspath(a.solver), "-case", case], env=env, capture_output=True, text=True,
+                                    errors="replace", timeout=1800)
+        except subprocess.TimeoutExpired:
+            point["stopped"] = "no end after 1800 s (a run of 300 gas steps takes about 10 s)"
+            return point
         with open(os.path.join(case, "log.cfdDemFoam"), "w") as f:
             f.write(result.stdout + result.stderr)
         if result.returncode != 0:
@@ -115,7 +119,7 @@ def run_point(a, method, cells, grading, smoothing, keep=None):
         point.update(measure(case, a, r_i, e, d, len(particles), method, cells, grading, smoothing))
         return point
     finally:
-        if not (keep or a.keep):
+        if not a.keep:
             shutil.rmtree(work, ignore_errors=True)
 
 
