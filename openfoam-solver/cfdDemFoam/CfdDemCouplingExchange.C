@@ -125,8 +125,8 @@ void CfdDemCoupling::checkNearlyFullCells(const scalar lowest)
     // kernels do put more solid than that into a cell smaller than a particle's reach: the cases'
     // 2.3 mm wall cell holds eps 0.127 at the start of every RFB run with the paper's centre
     // voidage (validation/results/stability_map, the 10 G bed), a harmless artifact the bed
-    // loosens within 0.02 s. Far below it the drag, as 1/eps^3 (Ergun, eq. 5), is hundreds of
-    // times the bulk's and can blow the gas solve up: the frozen packed annulus on 48 radial cells
+    // loosens within 0.02 s. Far below it the drag, as (1-eps)^2/eps^3 (Ergun, eq. 5), is over a
+    // thousand times the bulk's (eps 0.05 against 0.4: 1280x) and can blow the gas solve up: the frozen packed annulus on 48 radial cells
     // with voidageMethod divided reaches eps 0.011 and traps at the fourth step
     // (validation/packed_annulus_ergun.py --study). Below 0.05, clear of the cases' 0.127, say so
     // once, and in the trap's message.
