@@ -9,6 +9,7 @@
 #include "fix_rotating_frame.h"
 #include "fix_spray_coating.h"
 #include "fix_stability_guard.h"
+#include "fix_wall_gran_turning.h"
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
@@ -61,7 +62,8 @@ std::vector<LAMMPS*>& trackedInstances()
     return instances;
 }
 
-const char* const names[] = {"rotating/frame", "spray/coating", "cfd/force", "stability/guard", nullptr};
+const char* const names[] = {"rotating/frame", "spray/coating", "cfd/force", "stability/guard", "wall/gran/turning",
+                             nullptr};
 
 }  // namespace
 
@@ -75,6 +77,7 @@ void registerStyles(LAMMPS* lmp)
     (*map)["spray/coating"] = &createFix<LAMMPS_NS::FixSprayCoating>;
     (*map)["cfd/force"] = &createFix<LAMMPS_NS::FixCfdForce>;
     (*map)["stability/guard"] = &createFix<LAMMPS_NS::FixStabilityGuard>;
+    (*map)["wall/gran/turning"] = &createFix<LAMMPS_NS::FixWallGranTurning>;
     // pair_style gran with the paper kernel: the stock style's name, which LIGGGHTS' fixes look for
     if (lmp->force && lmp->force->pair_map) (*lmp->force->pair_map)["gran"] = &createPair<LAMMPS_NS::PairGranPaper>;
 }

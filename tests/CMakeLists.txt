@@ -96,6 +96,10 @@ set_tests_properties(coupled_compare_frames_and_ranks_pipeline_quick PROPERTIES 
 add_test(NAME coupled_frame_equivalence_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --quick)
 set_tests_properties(coupled_frame_equivalence_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
+# the bag filter's wall: the default primitive (fix wall/gran/turning) against the turned mesh
+add_test(NAME filter_wall_effect_pipeline_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/filter_wall_effect.py --quick)
+set_tests_properties(filter_wall_effect_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 # the same with the divided voidage in both frames and the seed runs (--voidage divided)
 add_test(NAME coupled_frame_equivalence_divided_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --voidage divided --quick)

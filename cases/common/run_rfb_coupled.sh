@@ -54,8 +54,11 @@ $PRESETS_USAGE
                      cell next to it, the paper's "slip wall" (docs/design.md#gas-path); none: at rest
                      in the lab; vessel: co-rotating with the distributor
   --filter R         bag filter radius in m: gas outlet and inner DEM wall (default 0.02)
-  --filter-wall lab|frame  the bag filter's wall for the particles: at rest in the lab (default, the
-                     paper's stationary filter) or turning with the vessel (the earlier model)
+  --filter-wall lab|lab-mesh|frame  the bag filter's wall for the particles: at rest in the lab
+                     (the paper's stationary filter): lab (default), a primitive cylinder whose
+                     surface turns at -omega in the rotating frame; lab-mesh, a 240-gon mesh turned
+                     at -omega (the model before 2026-12-24, 1.2-1.4x dearer: it re-neighbours);
+                     or frame: turning with the vessel (the earliest model)
   --held-force axial|cartesian  how the gas force set at a coupling step is held over the DEM
                      steps of the interval: in each particle's cylindrical basis about the vessel
                      axis, turning with it (default), or in fixed Cartesian components (before
@@ -141,9 +144,11 @@ integer --radial-cells "$radialCells"; integer --tangential-cells "$tangentialCe
 positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
 [[ -n "$coneHeight" ]] && positive --cone-height "$coneHeight"
 [[ "$swirl" == none || "$swirl" == vessel || "$swirl" == slip ]] || die "--swirl must be none, vessel or slip, got '$swirl'"
-[[ "$filterWall" == lab || "$filterWall" == frame ]] || die "--filter-wall must be lab or frame, got '$filterWall'"
+[[ "$filterWall" == lab || "$filterWall" == lab-mesh || "$filterWall" == frame ]] || die "--filter-wall must be lab, lab-mesh or frame, got '$filterWall'"
 [[ "$filterWall" == frame && "$frame" == lab ]] && die "--filter-wall frame (turning with the vessel) needs --frame rotating"
+[[ "$filterWall" == lab-mesh && "$frame" == lab ]] && die "--filter-wall lab-mesh (the mesh turned against the frame) needs --frame rotating; the lab frame's filter is a primitive at rest"
 filterAtRest=1; [[ "$filterWall" == frame ]] && filterAtRest=0
+filterMesh=0; [[ "$filterWall" == lab-mesh ]] && filterMesh=1
 [[ "$sprayZone" == lab || "$sprayZone" == vessel ]] || die "--spray-zone must be lab or vessel, got '$sprayZone'"
 [[ "$sprayZone" == vessel && "$frame" == lab ]] && die "--spray-zone vessel (a cone turning with the vessel) needs --frame rotating"
 sprayZoneTurns=0; [[ "$sprayZone" == vessel ]] && sprayZoneTurns=1
@@ -257,7 +262,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
     sed -e "s|@GASOMEGA@|$gasOmega|; s|@LABFRAME@|$labFrame|; s|@RAMP@|$ramp|" -e "s|@MODEL@|$model|; s|@VISCOUS@|$viscous|; s|@VOIDAGE@|$voidage|; s|@SMOOTHING@|$smoothing|; s|@FLUIDVELOCITY@|$fluidVelocity|; s|@OMEGA@|$omega|" \
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
-        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
+        -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@FILTERMESH@|$filterMesh|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
         -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)

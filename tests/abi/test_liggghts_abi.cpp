@@ -20,6 +20,7 @@
 #include "fix_nve_sphere.h"
 #include "fix_property_atom.h"
 #include "fix_property_global.h"
+#include "fix_wall_gran.h"
 #include "force.h"
 #include "group.h"
 #include "input.h"
@@ -96,6 +97,8 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     lmp->input->one("fix kn all property/global kn peratomtypepair 1 5000");
     lmp->input->one("fix frame all rotating/frame omega 0 1 0");
     lmp->input->one("fix spray all spray/coating cone apex 0 0 0 axis 0 0 1 height 0.05 halfangle 30");
+    // the base of our fix wall/gran/turning (fix_wall_gran_turning.h)
+    lmp->input->one("fix wall all wall/gran model hooke/stiffness tangential history primitive type 1 zplane -0.5");
     recording = false;
 
     EXPECT_LIBRARY_SIZE(lmp->memory, Memory);
@@ -117,6 +120,7 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     EXPECT_LIBRARY_SIZE(modify->fix[modify->find_fix("g")], FixGravity);
     EXPECT_LIBRARY_SIZE(modify->fix[modify->find_fix("kn")], FixPropertyGlobal);
     EXPECT_LIBRARY_SIZE(modify->fix[modify->find_fix("spray_coating")], FixPropertyAtom);
+    EXPECT_LIBRARY_SIZE(modify->fix[modify->find_fix("wall")], FixWallGran);
     // Our own fixes were created by our code, through the library's Modify: their ids and
     // styles, read through the header layout of Fix, must be what the library stored.
     EXPECT_STREQ(modify->fix[modify->find_fix("frame")]->style, "rotating/frame");

@@ -9,11 +9,13 @@ add_executable(rfbLiggghtsTests
   test_restart.cpp
   test_pair_gran_paper.cpp
   test_fix_stability_guard.cpp
+  test_filter_wall.cpp
   paper_contact.cpp
   $<TARGET_OBJECTS:rfbBcastHook>)
 target_link_libraries(rfbLiggghtsTests PRIVATE rfbLiggghtsStyles GTest::gtest)
 # The contact benchmarks include the cases' own parameter files (paper_contact.h).
-target_compile_definitions(rfbLiggghtsTests PRIVATE RFB_CASES_COMMON_DIR="${PROJECT_SOURCE_DIR}/cases/common")
+target_compile_definitions(rfbLiggghtsTests PRIVATE RFB_CASES_COMMON_DIR="${PROJECT_SOURCE_DIR}/cases/common"
+  RFB_PYTHON="${Python3_EXECUTABLE}")
 set_target_properties(rfbLiggghtsTests PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(rfbLiggghtsTests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 

@@ -22,12 +22,12 @@ namespace rfbtest {
 double omegaForG(double g) { return std::sqrt(g * 9.81 / vesselRadius); }
 double particleMass() { return rfb::sphereMass(diameter, density); }
 
-LiggghtsSession::LiggghtsSession()
+LiggghtsSession::LiggghtsSession(bool readsMeshes)
 {
     // RFB_TEST_SCREEN=1 shows LIGGGHTS' output when a test needs debugging.
     const bool show = std::getenv("RFB_TEST_SCREEN") != nullptr;
     std::vector<std::string> words = {"liggghts", "-log", "none", "-echo", "none"};
-    if (!show) { words.push_back("-screen"); words.push_back("none"); }
+    if (!show) { words.push_back("-screen"); words.push_back(readsMeshes ? "/dev/null" : "none"); }
     std::vector<char*> argv;
     for (auto& w : words) argv.push_back(&w[0]);
     lmp = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), MPI_COMM_WORLD);

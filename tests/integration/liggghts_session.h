@@ -21,7 +21,9 @@ double particleMass();
 
 class LiggghtsSession {
 public:
-    LiggghtsSession();
+    // readsMeshes: the screen is /dev/null rather than none, since LIGGGHTS 3.8's STL reader
+    // (InputMeshTri::meshtrifile, fix mesh/surface) writes to it unchecked and crashes on none.
+    explicit LiggghtsSession(bool readsMeshes = false);
     ~LiggghtsSession();
     LiggghtsSession(const LiggghtsSession&) = delete;
     LiggghtsSession& operator=(const LiggghtsSession&) = delete;

@@ -16,7 +16,8 @@ DEM = os.path.join(ROOT, "cases", "rfb-dem", "Allrun")
 DPM = os.path.join(ROOT, "cases", "fb-dpmfoam", "Allrun")
 CASES = [
     (RFB, ["--swirl", "spin"], "--swirl must be none, vessel or slip, got 'spin'"),
-    (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab or frame, got 'wall'"),
+    (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab, lab-mesh or frame, got 'wall'"),
+    (RFB, ["--filter-wall", "lab-mesh", "--frame", "lab"], "--filter-wall lab-mesh (the mesh turned against the frame) needs --frame rotating"),
     (RFB, ["--filter-wall", "frame", "--frame", "lab"], "--filter-wall frame (turning with the vessel) needs --frame rotating"),
     (RFB, ["--held-force", "frozen"], "--held-force must be axial or cartesian, got 'frozen'"),
     (RFB, ["--vessel-wall", "smooth"], "--vessel-wall must be primitive or mesh, got 'smooth'"),

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """--vessel-wall of the coupled RFB driver (rotating frame): `mesh` puts the lab frame's 240-gon
 STL, held at rest, in place of the primitive cylinder. Checked on a short run (3 ms) from a bed
-spun up for 0.1 s in a temporary folder: the DEM log puts cylMesh into the filter's mesh wall
-fix (LIGGGHTS takes one mesh wall/gran fix) and defines no primitive vessel wall, the default
+spun up for 0.1 s in a temporary folder: the DEM log has a mesh wall/gran fix with cylMesh (its
+own: the default filter is a primitive, fix wall/gran/turning) and no primitive vessel wall, the default
 defines the primitive and no cylMesh, and both runs keep every particle inside the gas mesh.
 (What the wall changes in a bed: docs/verification-coupling.md, 2 s runs.)"""
 import os
@@ -27,10 +27,10 @@ def main():
             log = open(os.path.join(case, "log.liggghts"), errors="replace").read()
             # the commands LIGGGHTS ran (the if branches it took), not the comments or the if lines
             ran = [l for l in log.splitlines() if l.startswith("fix ")]
-            mesh_wall = [l for l in ran if "wall/gran" in l and "meshes filterMesh cylMesh" in l]
+            mesh_wall = [l for l in ran if "wall/gran" in l and re.search(r"n_meshes 1 meshes cylMesh\b", l)]
             primitive = [l for l in ran if re.match(r"fix cylinder all wall/gran .*primitive type 2 ycylinder", l)]
             if wall == "mesh" and not (mesh_wall and not primitive):
-                failures.append("--vessel-wall mesh: the DEM log should have a wall/gran fix with 'meshes filterMesh "
+                failures.append("--vessel-wall mesh: the DEM log should have a wall/gran fix with 'n_meshes 1 meshes "
                                 f"cylMesh' and no primitive vessel wall (mesh wall lines {len(mesh_wall)}, primitive {len(primitive)})")
             if wall == "primitive" and not (primitive and not any("cylMesh" in l for l in ran)):
                 failures.append("--vessel-wall primitive (default): the DEM log should define the primitive vessel wall "
