@@ -6,13 +6,16 @@ rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, th
 (rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json.
 
     validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2[,RUN3...]]
+                                     [--dpmfoam-spread RUN2[,RUN3...]]
     validation/fb_dpmfoam_compare.py --quick     # 40-step runs of both, the pipeline only (ctest);
-                                                 # its spread: our run against itself, which must agree
+                                                 # its spreads: each run against itself, which must agree
 
 --spread RUN2[,RUN3...]: more runs of ours that differ from --ours only in the last bits (e.g. on
 2 or 3 ranks instead of 1), each post-processed the same way into spread/oursK and compared with
 --ours by rfb-compare (spread/compareK/, K = 2, 3, ...): the chaotic spread of one solver, against
 which the two solvers' differences are read (a bed that differs in the last bit differs in detail).
+--dpmfoam-spread RUN2[,RUN3...]: the same for DPMFoam (e.g. serial against --dpmfoam's 2 ranks):
+spread/dpmfoamK and spread/dpmfoam-compareK/ (--dpmfoam against run K).
 
 The runs themselves (full mode; each made when missing, DPMFoam resumable in pieces):
     cases/fb-paper/Allrun --reduced --ramp 0 --coat-start 0.8 --dump-every 100 --end 4 --run-dir RUN
@@ -65,6 +68,7 @@ def main():
     ap.add_argument("--out", default=None, help="default validation/results/fb-dpmfoam (quick: a temporary folder)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--spread", metavar="RUN2[,RUN3...]", help="more runs of ours (last-bit differences): their spread")
+    ap.add_argument("--dpmfoam-spread", metavar="RUN2[,RUN3...]", help="more runs of DPMFoam (last-bit differences): its spread")
     a = ap.parse_args()
     work = None
     if a.quick:
@@ -80,6 +84,7 @@ def main():
               env=env()) != 0:
             sys.exit("fb_dpmfoam_compare.py: the DPMFoam quick run failed")
         a.spread = a.spread or a.ours  # the spread pipeline on a run against itself: every metric must hold
+        a.dpmfoam_spread = a.dpmfoam_spread or a.dpmfoam
     else:
         a.out = a.out or os.path.join(ROOT, "validation", "results", "fb-dpmfoam")
         coat = 0.8 if a.coat_start is None else a.coat_start
@@ -90,16 +95,21 @@ def main():
     # post.py runs in the case folder: the runs by absolute path
     a.ours, a.dpmfoam = os.path.abspath(a.ours), os.path.abspath(a.dpmfoam)
     spread = [os.path.abspath(run) for run in a.spread.split(",")] if a.spread else []
-    for run in spread:
-        if not os.path.isdir(run):
-            sys.exit("fb_dpmfoam_compare.py: option --spread: no run %s" % run)
+    dpm_spread = [os.path.abspath(run) for run in a.dpmfoam_spread.split(",")] if a.dpmfoam_spread else []
+    for option, runs in (("--spread", spread), ("--dpmfoam-spread", dpm_spread)):
+        for run in runs:
+            if not os.path.isdir(run):
+                sys.exit("fb_dpmfoam_compare.py: option %s: no run %s" % (option, run))
     until = a.until or min(last_sample_time(a.ours, True), last_sample_time(a.dpmfoam, False),
-                           *[last_sample_time(run, True) for run in spread])
+                           *[last_sample_time(run, True) for run in spread],
+                           *[last_sample_time(run, False) for run in dpm_spread])
     os.makedirs(a.out, exist_ok=True)
     cm_every = max(0.05, round(until / 10, 2))
     runs_to_post = [(a.ours, "ours", ["--liggghts"]), (a.dpmfoam, "dpmfoam", [])]
     for k, run in enumerate(spread, 2):
         runs_to_post.append((run, os.path.join("spread", "ours%d" % k), ["--liggghts"]))
+    for k, run in enumerate(dpm_spread, 2):
+        runs_to_post.append((run, os.path.join("spread", "dpmfoam%d" % k), []))
     for run, name, flag in runs_to_post:
         if sh([PY, os.path.join(CASE, "post.py"), run] + flag + ["--coat-start", repr(coat), "--until", repr(until),
               "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name)], env=env(), stdout=subprocess.DEVNULL) != 0:
@@ -108,15 +118,18 @@ def main():
                  "--out", os.path.join(a.out, "compare")], env=env())
     if status not in (0, 1):
         sys.exit("fb_dpmfoam_compare.py: rfb-compare failed (%d)" % status)
-    spread_status = []
-    for k, run in enumerate(spread, 2):
-        spread_status.append(sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"),
-                                 os.path.join(a.out, "spread", "ours%d" % k), "--out",
-                                 os.path.join(a.out, "spread", "compare%d" % k)], env=env()))
-        if spread_status[-1] not in (0, 1):
-            sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread run %s failed (%d)" % (run, spread_status[-1]))
-        if a.quick and run == a.ours and spread_status[-1] != 0:
-            sys.exit("fb_dpmfoam_compare.py: our quick run against itself differs (rfb-compare exit %d)" % spread_status[-1])
+    spread_status, dpm_spread_status = [], []
+    for first, runs, name, compare, statuses in ((a.ours, spread, "ours", "compare", spread_status),
+                                                 (a.dpmfoam, dpm_spread, "dpmfoam", "dpmfoam-compare", dpm_spread_status)):
+        for k, run in enumerate(runs, 2):
+            statuses.append(sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, name),
+                                os.path.join(a.out, "spread", "%s%d" % (name, k)), "--out",
+                                os.path.join(a.out, "spread", "%s%d" % (compare, k))], env=env()))
+            if statuses[-1] not in (0, 1):
+                sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread run %s failed (%d)" % (run, statuses[-1]))
+            if a.quick and run == first and statuses[-1] != 0:
+                sys.exit("fb_dpmfoam_compare.py: the quick run %s against itself differs (rfb-compare exit %d)"
+                         % (run, statuses[-1]))
     summaries = {}
     for name in ("ours", "dpmfoam"):
         with open(os.path.join(a.out, name + ".summary.json")) as f:
@@ -128,6 +141,9 @@ def main():
              "window_s": [0.0, until], "coating_start_s": coat, "rfb_compare_exit": status}
     if spread:
         stamp.update({"spread_runs": [os.path.relpath(run, ROOT) for run in spread], "spread_rfb_compare_exit": spread_status})
+    if dpm_spread:
+        stamp.update({"dpmfoam_spread_runs": [os.path.relpath(run, ROOT) for run in dpm_spread],
+                      "dpmfoam_spread_rfb_compare_exit": dpm_spread_status})
     with open(os.path.join(a.out, "stamp.json"), "w") as f:
         json.dump(stamp, f, indent=1)
     print("fb_dpmfoam_compare.py: report %s (rfb-compare exit %d: %s)" % (
