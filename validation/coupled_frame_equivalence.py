@@ -26,8 +26,6 @@ statistics are evaluated and written, but short runs show no trend; only a faile
 
   validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--seeds 3]
                                           [--voidage centre|divided] [--quick]"""
-import csv
-import json
 import os
 import sys
 
@@ -73,19 +71,24 @@ def cv_rms(a, b):
     return float(np.sqrt(np.mean(((np.interp(ta[common], tb, cb) - ca[common]) / ca[common]) ** 2)))
 
 
+def parse_against_seeds(p):
+    """--from and --factor added to the parser p, then parsed: (args, end, t_from, seeds) of a
+    comparison read against the seed spread (quick: the quick runs' window; always two seeds or
+    more, since the spread needs a second bed)."""
+    p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
+    p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
+    a = p.parse_args()
+    seeds = pr.seeds_of(a)
+    return (a, pr.QUICK_END if a.quick else a.end, 0.3 if a.quick else a.t_from,
+            seeds if len(seeds) >= 2 else [1, 2])
+
+
 def main():
     p = pr.parser(__doc__, end=False, seeds=True)
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
-    p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
-    p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
     p.add_argument("--voidage", choices=["centre", "divided"], default="centre",
                    help="voidage method of all runs (default centre: the rotating runs are Fig. 10's)")
-    a = p.parse_args()
-    end = pr.QUICK_END if a.quick else a.end
-    t_from = 0.3 if a.quick else a.t_from
-    seeds = pr.seeds_of(a)
-    if len(seeds) < 2:
-        seeds = [1, 2]  # the spread needs a second bed, in quick mode too
+    a, end, t_from, seeds = parse_against_seeds(p)
     # the rotating runs are the 10 G runs of validation/paper/fig10_cv_G.py (longer: cut to the
     # window); the lab run takes their spray cone, so that only the frame or the bed differs
     # (with --voidage divided runs of their own, as long as the window)
@@ -120,27 +123,13 @@ def main():
                          f"lab {frames_cv:.3f}; " + ", ".join(f"seed {o[4:]} {v:.3f}" for o, v in zip(others, by_seed)),
                          frames_cv <= a.factor * max(by_seed)))
     d = os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick else os.path.join(pr.ROOT, "validation", "results")
-    os.makedirs(d, exist_ok=True)
     stem = "coupled_frame_equivalence" + ("" if a.voidage == "centre" else "_" + a.voidage)
-    with open(os.path.join(d, stem + ".csv.tmp"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["statistic", "rotating", "lab", "other_seeds", "abs_lab_minus_rotating", "largest_abs_seed_minus_rotating"])
-        w.writerows(rows)
-    os.replace(os.path.join(d, stem + ".csv.tmp"), os.path.join(d, stem + ".csv"))
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
               "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor, "seeds": seeds,
               "voidage": a.voidage, "run_version": pr.runs.run_version(["--voidage", a.voidage]), "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
               "quick": a.quick, "items": items}
-    with open(os.path.join(d, stem + ".json.tmp"), "w") as f:
-        json.dump(result, f, indent=1)
-    os.replace(os.path.join(d, stem + ".json.tmp"), os.path.join(d, stem + ".json"))
-    for it in items:
-        print(f"{'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}")
-    if a.quick:
-        print("quick mode: evaluated, not asserted")
-        return 0
-    return 0 if all(it["pass"] for it in items) else 1
-
+    return pr.write_study(d, stem, ["statistic", "rotating", "lab", "other_seeds", "abs_lab_minus_rotating",
+                                    "largest_abs_seed_minus_rotating"], rows, result, a.quick)
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -13,18 +13,17 @@ bed drop, the inner bed radius, Cv(t) (RMS relative difference), both circulatio
 (validation/coupled_frame_equivalence.py, whose statistics these are), and the largest share of
 the particles within 5 mm of the filter at a dump. A statistic passes when
 |mesh - default| <= --factor x max_k |seed k - default| (default 3, as the frame equivalence).
-Writes validation/results/filter_wall/effect.{json,csv} (validation/run/paper-quick/ with --quick).
+Writes validation/results/filter_wall/effect.{json,csv} (validation/run/paper-quick/filter_wall_effect.*
+with --quick).
 
 Exit 0: all pass; 1: one fails; 2: a run failed. --quick: 0.6 s runs at 10 G only, evaluated and
 written, nothing asserted.
 
   validation/filter_wall_effect.py [--end 5.3] [--from 0.5] [--factor 3] [--seeds 3] [--quick]"""
-import csv
-import json
 import os
 import sys
 
-from coupled_frame_equivalence import cv_rms, statistics
+from coupled_frame_equivalence import cv_rms, parse_against_seeds, statistics
 from paper import paper_runs as pr
 
 POINTS = ((10, 2.1), (40, 2.1))
@@ -43,15 +42,7 @@ def measured(folder, t_from, t_end):
 
 
 def main():
-    p = pr.parser(__doc__, seeds=True)
-    p.add_argument("--from", dest="t_from", type=float, default=0.5, help="start of the compared window, s")
-    p.add_argument("--factor", type=float, default=3.0, help="tolerance in units of the seed-to-seed difference")
-    a = p.parse_args()
-    end = pr.QUICK_END if a.quick else a.end
-    t_from = 0.3 if a.quick else a.t_from
-    seeds = pr.seeds_of(a)
-    if len(seeds) < 2:
-        seeds = [1, 2]  # the spread needs a second bed, in quick mode too
+    a, end, t_from, seeds = parse_against_seeds(pr.parser(__doc__, seeds=True))
     items, rows, folders = [], [], {}
     for G, m in (POINTS[:1] if a.quick else POINTS):
         name = f"rfb-G{G}-{m}umf"  # the figures' runs (Fig. 9 at 10 G, Fig. 8 at 40 G)
@@ -81,26 +72,12 @@ def main():
                              mesh_cv <= a.factor * max(by_seed)))
     d = (os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick
          else os.path.join(pr.ROOT, "validation", "results", "filter_wall"))
-    os.makedirs(d, exist_ok=True)
-    with open(os.path.join(d, "effect.csv.tmp"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["G", "u0_over_umf", "statistic", "default", "lab_mesh", "other_seeds", "abs_mesh_minus_default",
-                    "largest_abs_seed_minus_default"])
-        w.writerows(rows)
-    os.replace(os.path.join(d, "effect.csv.tmp"), os.path.join(d, "effect.csv"))
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(), "date": pr.datetime.date.today().isoformat(),
               "window_s": [t_from, end], "factor": a.factor, "seeds": seeds, "run_version": pr.RUN_VERSION,
               "runs": folders, "quick": a.quick, "items": items}
-    with open(os.path.join(d, "effect.json.tmp"), "w") as f:
-        json.dump(result, f, indent=1)
-    os.replace(os.path.join(d, "effect.json.tmp"), os.path.join(d, "effect.json"))
-    for it in items:
-        print(f"{'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}")
-    if a.quick:
-        print("quick mode: evaluated, not asserted")
-        return 0
-    return 0 if all(it["pass"] for it in items) else 1
-
+    return pr.write_study(d, "effect" if not a.quick else "filter_wall_effect",
+                          ["G", "u0_over_umf", "statistic", "default", "lab_mesh", "other_seeds", "abs_mesh_minus_default",
+                           "largest_abs_seed_minus_default"], rows, result, a.quick)
 
 if __name__ == "__main__":
     sys.exit(main())

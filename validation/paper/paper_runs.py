@@ -299,6 +299,27 @@ def out_dir(quick):
     return d
 
 
+def write_study(folder, stem, header, rows, result, quick):
+    """A study's STEM.csv (header, rows) and STEM.json (result, whose "items" are the compared
+    statistics) in folder, each written whole then renamed; prints the items. Returns the exit
+    status: 0 when all pass (always in quick mode: short runs show no trend), else 1."""
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, stem + ".csv.tmp"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(os.path.join(folder, stem + ".csv.tmp"), os.path.join(folder, stem + ".csv"))
+    with open(os.path.join(folder, stem + ".json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(folder, stem + ".json.tmp"), os.path.join(folder, stem + ".json"))
+    for it in result["items"]:
+        print(f"{'PASS' if it['pass'] else 'FAIL'} {it['item']}: {it['value']}")
+    if quick:
+        print("quick mode: evaluated, not asserted")
+        return 0
+    return 0 if all(it["pass"] for it in result["items"]) else 1
+
+
 def write_result(figure, items, rows, header, quick, argv, runs):
     """figNN.json (the asserted items, pass/fail, with the command, commit and date) and figNN.csv
     (the numbers), written whole then renamed. Returns the exit status: in quick mode the items are
