@@ -54,6 +54,10 @@ def main():
                    help="gas velocity at the particle of the run")
     p.add_argument("--inviscid", action="store_true", help="the paper's inviscid gas")
     p.add_argument("--steps", type=int, default=10, help="DEM steps per CFD step")
+    p.add_argument("--filter-wall", choices=["lab", "lab-mesh", "frame"], default="lab",
+                   help="the bag filter's wall for the particles (the driver's option; default lab)")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks of the run (another rank count: last-bit differences, "
+                   "so two rank counts show the ramp's chaotic spread)")
     p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
     p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
     p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
@@ -70,7 +74,7 @@ def main():
         command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", "%g" % a.G, "--umf", "wenyu",
                    "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
                    "--voidage", a.voidage, "--voidage-smoothing", repr(a.voidage_smoothing), "--swirl", a.swirl, "--model", a.model, "--fluid-velocity", a.fluid_velocity, "--steps", str(a.steps),
-                   "--run-dir", run] + (["--inviscid"] if a.inviscid else [])
+                   "--filter-wall", a.filter_wall, "--np", str(a.np), "--run-dir", run] + (["--inviscid"] if a.inviscid else [])
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
             sys.exit("rfb_umf_ramp.py: the coupled run failed")
