@@ -19,6 +19,10 @@ Without --check a study: it asserts nothing (exit 0 whatever it measures; non-ze
 run fails or the ramp cannot be read); --check asserts u_mf(ramp) and the plateau.
 
   validation/rfb_umf_ramp.py [--G 10] [--multiple 1.5] [--ramp 1.0] [--run-dir DIR] [--reuse]
+                             [--np N] [--filter-wall lab|lab-mesh|frame]
+
+A ramp is one run of a chaotic bed: two rank counts (--np) differ in the last bits and so in
+their u_mf, by 2.1 % at 40 G (docs/design.md#u_mf).
 """
 import argparse
 import json
