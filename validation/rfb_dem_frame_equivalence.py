@@ -26,6 +26,10 @@ Measured (serial, fixed seed: the result is reproducible): inner radius 0.31 %, 
 differ by 0.37 %, 1.2 %, 0.21 %: the frames agree to within the run-to-run scatter. The lab
 frame with the cylinder's surface_ang_vel instead of a turning mesh (--lab-walls surface)
 gives 1.8 %, 10 %, 6.8 % and fails criteria 2 and 3 (its bed is vibrated and compacted).
+--lab-walls primitive (the exact cylinder turning, fix wall/gran/turning; 2026-12-24, commit
+after e0cafe2, DPMFoam on the other core): 0.24 %, 1.04 %, 0.32 %, within the scatter, and its lab
+run took 117.9 s against the turning mesh's 200.3 s (1.70x: no mesh to move, no rebuilds every
+few steps at omega R = 2.4 m/s); the mesh's run in the same sitting gave 0.31 %, 0.60 %, 0.67 %.
 """
 import argparse
 import json
@@ -154,8 +158,9 @@ def main():
     ap.add_argument("--G", type=float, default=10.0, help="centrifugal acceleration at the wall in g (default 10)")
     ap.add_argument("--np", type=int, default=1, help="MPI ranks per run (default 1)")
     ap.add_argument("--liggghts", default=None, help="LIGGGHTS executable (default: Allrun's, build/bin/liggghts-rfb)")
-    ap.add_argument("--lab-walls", default="move", choices=["move", "surface"],
-                    help="lab-frame wall motion (default move; 'surface' is known not to be equivalent)")
+    ap.add_argument("--lab-walls", default="move", choices=["move", "surface", "primitive"],
+                    help="lab-frame wall motion (default move; 'surface' is known not to be equivalent; "
+                         "'primitive': fix wall/gran/turning)")
     ap.add_argument("--work", default=os.path.join(CASE, "run", "frame-equivalence"), help="folder for both runs")
     ap.add_argument("--runs", nargs=2, metavar=("ROTATING_DIR", "LAB_DIR"),
                     help="compare these existing run folders instead of running")
