@@ -26,8 +26,8 @@ Measured (serial, fixed seed: the result is reproducible): inner radius 0.31 %, 
 differ by 0.37 %, 1.2 %, 0.21 %: the frames agree to within the run-to-run scatter. The lab
 frame with the cylinder's surface_ang_vel instead of a turning mesh (--lab-walls surface)
 gives 1.8 %, 10 %, 6.8 % and fails criteria 2 and 3 (its bed is vibrated and compacted).
---lab-walls primitive (the exact cylinder turning, fix wall/gran/turning; 2026-12-24, commit
-after e0cafe2, DPMFoam on the other core): 0.24 %, 1.04 %, 0.32 %, within the scatter, and its lab
+--lab-walls primitive (the exact cylinder turning, fix wall/gran/turning; 2026-12-24, the build
+of f667cdb, DPMFoam on the other core): 0.24 %, 1.04 %, 0.32 %, within the scatter, and its lab
 run took 117.9 s against the turning mesh's 200.3 s (1.70x: no mesh to move, no rebuilds every
 few steps at omega R = 2.4 m/s); the mesh's run in the same sitting gave 0.31 %, 0.60 %, 0.67 %.
 """

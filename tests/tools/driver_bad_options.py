@@ -19,6 +19,7 @@ CASES = [
     (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab, lab-mesh or frame, got 'wall'"),
     (RFB, ["--filter-wall", "lab-mesh", "--frame", "lab"], "--filter-wall lab-mesh (the mesh turned against the frame) needs --frame rotating"),
     (RFB, ["--filter-wall", "frame", "--frame", "lab"], "--filter-wall frame (turning with the vessel) needs --frame rotating"),
+    (DEM, ["--lab-walls", "spinning"], "--lab-walls expects move, surface or primitive, got 'spinning'"),
     (RFB, ["--held-force", "frozen"], "--held-force must be axial or cartesian, got 'frozen'"),
     (RFB, ["--vessel-wall", "smooth"], "--vessel-wall must be primitive or mesh, got 'smooth'"),
     (RFB, ["--vessel-wall", "mesh", "--frame", "lab"], "--vessel-wall mesh (the STL at rest in the frame) needs --frame rotating"),
