@@ -46,6 +46,11 @@ endforeach()
 add_test(NAME rfb_dem_lab_and_rotating_frames_agree
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_dem_frame_equivalence.py)
 set_tests_properties(rfb_dem_lab_and_rotating_frames_agree PROPERTIES LABELS validation TIMEOUT 3600)
+# the same with the lab frame's vessel as the exact turning cylinder (fix wall/gran/turning)
+add_test(NAME rfb_dem_lab_primitive_and_rotating_frames_agree
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/rfb_dem_frame_equivalence.py --lab-walls primitive
+          --work ${CMAKE_BINARY_DIR}/validation/frame-equivalence-primitive)
+set_tests_properties(rfb_dem_lab_primitive_and_rotating_frames_agree PROPERTIES LABELS validation TIMEOUT 3600)
 
 # Slow validation (not in CI): u_mf from a simulated pressure ramp on the reduced coupled RFB
 # against the packed annulus' Ergun value (within 5 %), plateau at the bed's weight (15 %).
