@@ -57,7 +57,7 @@ $PRESETS_USAGE
   --filter-wall lab|lab-mesh|frame  the bag filter's wall for the particles: at rest in the lab
                      (the paper's stationary filter): lab (default), a primitive cylinder whose
                      surface turns at -omega in the rotating frame; lab-mesh, a 240-gon mesh turned
-                     at -omega (the model before 2026-12-24, 1.2-1.4x dearer: it re-neighbours);
+                     at -omega (the model before 2026-12-24, 1.2-1.3x dearer: it re-neighbours);
                      or frame: turning with the vessel (the earliest model)
   --held-force axial|cartesian  how the gas force set at a coupling step is held over the DEM
                      steps of the interval: in each particle's cylindrical basis about the vessel
