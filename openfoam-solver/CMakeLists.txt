@@ -218,7 +218,14 @@ set_tests_properties(fb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS
 # bed, every particle in the box, drop within [0.5, 5] bed weights, results/ readable (about 25 s).
 add_test(NAME fb_dpmfoam_case_runs_bounded_and_writes_results
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-dpmfoam/smoke_test.py --steps 30)
-set_tests_properties(fb_dpmfoam_case_runs_bounded_and_writes_results PROPERTIES LABELS integration TIMEOUT 300)
+set_tests_properties(fb_dpmfoam_case_runs_bounded_and_writes_results PROPERTIES LABELS integration TIMEOUT 300
+  RESOURCE_LOCK fb_dpmfoam_settled_bed)
+# A 2-rank run in two pieces, the second `Allrun --resume` without --np: it must continue on the
+# first piece's ranks (it once started "-np" as the command, the launcher being unset).
+add_test(NAME fb_dpmfoam_resume_keeps_the_rank_count
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-dpmfoam/smoke_test.py --steps 20 --np 2 --resume)
+set_tests_properties(fb_dpmfoam_resume_keeps_the_rank_count PROPERTIES LABELS integration TIMEOUT 300
+  PROCESSORS 2 RESOURCE_LOCK fb_dpmfoam_settled_bed)
 
 # Gas-side frame terms (Coriolis, centrifugal, transformed inflow): the gas alone in the RFB
 # annulus against the analytic sink + free vortex, and the rotating-frame run against the

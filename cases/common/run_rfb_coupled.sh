@@ -17,7 +17,7 @@ Usage: Allrun [options]
   --umf ramp|annulus|wenyu  which u_mf (docs/design.md#u_mf):
                      ramp (default): the model's own, measured as an experimenter does from a
                        simulated pressure ramp on the reduced slice (validation/rfb_umf_ramp.py:
-                       packed-bed line meeting the plateau), per G, voidage method, filter, swirl,
+                       packed-bed line meeting the plateau), per G, voidage method, filter (and its wall), swirl,
                        gas model and coupling interval; cached in cases/rfb-reduced/run/umf-ramp/
                        and made when missing (about 2 min, plus the spin-up of a bed at that G);
                      annulus: the fast estimate, Ergun over the packed annulus with U = u0 R / r;
@@ -233,6 +233,7 @@ case "$umf" in
         umfVersion=v2; [[ "$voidage" == divided ]] && umfVersion=v3
         umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/$umfVersion-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
         [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
+        [[ "$filterWall" == lab ]] || umfCache+="-filterwall$filterWall"  # the ramp's run has the run's filter
         awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && umfCache+="-smooth$smoothing"
         # one measurement per cache entry: a second run that needs it waits for the first's
         mkdir -p "$(dirname "$umfCache")"
@@ -240,7 +241,7 @@ case "$umf" in
         flock 9 || die "cannot lock $umfCache.lock"
         if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
             echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
-            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --swirl "$swirl" \
+            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --filter-wall "$filterWall" --swirl "$swirl" \
                 --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
         fi

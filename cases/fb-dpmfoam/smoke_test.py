@@ -5,7 +5,9 @@ post.py. Passes when Allrun exits 0, every one of the settled bed's particles is
 (centres a radius inside the walls, below the outlet), the drop in Pa is finite and between half
 and five times the bed's weight per area (a packed bed pushed at u0 = 1.8 u_mf: Ergun above the
 weight), and results/ reads back as rfb-results/1 with the particle count, coating rows and the
-pressure-drop series."""
+pressure-drop series. With --resume the run is made in two pieces, the second by `Allrun --resume`
+without --np (the rank count is the first piece's, from run_info.json), and it must end at --steps on
+the same ranks."""
 import argparse
 import json
 import os
@@ -33,17 +35,33 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=30)
     ap.add_argument("--np", type=int, default=1)
+    ap.add_argument("--resume", action="store_true",
+                    help="run in two pieces: the first half, then Allrun --resume (without --np) to the end")
     ap.add_argument("--keep", action="store_true", help="keep the run folder")
     a = ap.parse_args()
     work = tempfile.mkdtemp(prefix="fb-dpmfoam-smoke-")
     run = os.path.join(work, "run")
     end = a.steps * 1.5e-4
-    cmd = [os.path.join(HERE, "Allrun"), "--end", "%.6g" % end, "--np", str(a.np), "--run-dir", run,
-           "--coat-start", "0", "--sample", "5", "--write", "%.6g" % end]
-    print(" ".join(cmd), flush=True)
-    r = subprocess.run(cmd)
-    if r.returncode != 0:
-        fail("Allrun exited with %d (%s)" % (r.returncode, os.path.join(run, "log.DPMFoam")))
+    write = end / 2 if a.resume else end
+    if a.resume and a.steps % 2:
+        fail("--resume needs an even --steps (the first piece ends on a restart write at half of it)")
+    cmd = [os.path.join(HERE, "Allrun"), "--end", "%.6g" % write, "--np", str(a.np), "--run-dir", run,
+           "--coat-start", "0", "--sample", "5", "--write", "%.6g" % write]
+    pieces = [cmd]
+    if a.resume:
+        pieces.append([os.path.join(HERE, "Allrun"), "--resume", "--end", "%.6g" % end, "--run-dir", run])
+    for piece in pieces:
+        print(" ".join(piece), flush=True)
+        r = subprocess.run(piece)
+        if r.returncode != 0:
+            fail("Allrun exited with %d (%s)" % (r.returncode, os.path.join(run, "log.DPMFoam")))
+    if a.resume:
+        log = open(os.path.join(run, "log.DPMFoam")).read()
+        if ("nProcs : %d" % a.np) not in log and a.np > 1:
+            fail("the resumed piece did not run on the first piece's %d ranks (%s)" % (a.np, os.path.join(run, "log.DPMFoam")))
+        walls = [l.split() for l in open(os.path.join(run, "wall_times.txt"))]
+        if len(walls) != 2 or abs(float(walls[1][1]) - end) > 1e-9 or int(walls[1][2]) != a.np:
+            fail("wall_times.txt %s: expected two pieces, the second ending at %g s on %d ranks" % (walls, end, a.np))
     res = results.read(os.path.join(run, "results"))
     n = res.manifest["particles"]
     if n != 3529:
