@@ -21,11 +21,14 @@ beds and cone), into coupled_frame_equivalence_divided.{json,csv}. It tells whet
 difference is the centre method's: in the lab frame the whole bed crosses the fixed cells at the
 vessel's speed, and each crossing moves a whole particle volume from one cell to the next
 (docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed).
+--lab-walls primitive runs the lab frame with the exact turning cylinder (fix wall/gran/turning)
+instead of the turned 240-gon (frames-lab-primitive, from its own spun-up bed), into
+coupled_frame_equivalence[_divided]_labprimitive.{json,csv}.
 Exit 0: all pass; 1: one fails; 2: a run failed. With --quick a study: it asserts nothing (the
 statistics are evaluated and written, but short runs show no trend; only a failed run fails).
 
   validation/coupled_frame_equivalence.py [--end 3.3] [--from 0.5] [--factor 3] [--seeds 3]
-                                          [--voidage centre|divided] [--quick]"""
+                                          [--voidage centre|divided] [--lab-walls move|primitive] [--quick]"""
 import os
 import sys
 
@@ -88,6 +91,8 @@ def main():
     p.add_argument("--end", type=float, default=3.3, help="coupled simulated time of each run, s")
     p.add_argument("--voidage", choices=["centre", "divided"], default="centre",
                    help="voidage method of all runs (default centre: the rotating runs are Fig. 10's)")
+    p.add_argument("--lab-walls", choices=["move", "primitive"], default="move",
+                   help="the lab frame's vessel: the turned 240-gon (default) or the exact turning cylinder")
     a, end, t_from, seeds = parse_against_seeds(p)
     # the rotating runs are the 10 G runs of validation/paper/fig10_cv_G.py (longer: cut to the
     # window); the lab run takes their spray cone, so that only the frame or the bed differs
@@ -100,7 +105,9 @@ def main():
     options = ["--G", "10", "--umf-multiple", "1.8", "--end", repr(end),
                "--cone-height", "%g" % pr.case_value(rotating, "coneHeight")] + extra
     runs = {"rotating": rotating,
-            "lab": pr.run_case(lab_name, "rfb-reduced/Allrun", options + ["--frame", "lab"], a.quick)}
+            "lab": pr.run_case(lab_name + ("-primitive" if a.lab_walls == "primitive" else ""), "rfb-reduced/Allrun",
+                               options + ["--frame", "lab"] + (["--lab-walls", "primitive"] if a.lab_walls == "primitive" else []),
+                               a.quick)}
     for k in seeds[1:]:
         runs[f"seed{k}"] = pr.rfb(name, 10, 1.8, rot_end, a.quick, seed=k, extra=extra)
     s = {k: statistics(v, t_from, end) for k, v in runs.items()}
@@ -123,10 +130,11 @@ def main():
                          f"lab {frames_cv:.3f}; " + ", ".join(f"seed {o[4:]} {v:.3f}" for o, v in zip(others, by_seed)),
                          frames_cv <= a.factor * max(by_seed)))
     d = os.path.join(pr.ROOT, "validation", "run", "paper-quick") if a.quick else os.path.join(pr.ROOT, "validation", "results")
-    stem = "coupled_frame_equivalence" + ("" if a.voidage == "centre" else "_" + a.voidage)
+    stem = "coupled_frame_equivalence" + ("" if a.voidage == "centre" else "_" + a.voidage) \
+        + ("_labprimitive" if a.lab_walls == "primitive" else "")
     result = {"command": pr.command_line(sys.argv), "commit": pr.git_commit(),
               "date": pr.datetime.date.today().isoformat(), "window_s": [t_from, end], "factor": a.factor, "seeds": seeds,
-              "voidage": a.voidage, "run_version": pr.runs.run_version(["--voidage", a.voidage]), "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
+              "voidage": a.voidage, "lab_walls": a.lab_walls, "run_version": pr.runs.run_version(["--voidage", a.voidage]), "runs": {k: os.path.relpath(v, pr.ROOT) for k, v in runs.items()},
               "quick": a.quick, "items": items}
     return pr.write_study(d, stem, ["statistic", "rotating", "lab", "other_seeds", "abs_lab_minus_rotating",
                                     "largest_abs_seed_minus_rotating"], rows, result, a.quick)

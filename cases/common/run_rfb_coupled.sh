@@ -70,6 +70,10 @@ $PRESETS_USAGE
                      are compared, docs/verification-coupling.md#the-lab-frame-bed-runs-further-ahead-than-the-rotating-frame-bed)
   --frame rotating|lab  rotating frame for gas and particles (default), or the lab frame:
                      gas at rest frame, turning STL cylinder in LIGGGHTS (cases/rfb-dem/DEM/frame_lab.in)
+  --lab-walls move|primitive  the lab frame's vessel for the particles: the 240-gon STL turned by
+                     move/mesh (default), or the exact cylinder with a turning surface (fix
+                     wall/gran/turning; its own spun-up bed, <variant>-lab-primitive), as
+                     cases/rfb-dem/Allrun --lab-walls
   --restart FILE     spun-up DEM bed (default: cases/rfb-dem/run/<variant>-<frame>[-G<G>]/bed_spunup.restart,
                      the bed spun up at this G (no suffix at 10 G),
                      made by cases/rfb-dem/Allrun when missing); bed_spunup.dump and run_info.txt
@@ -88,7 +92,7 @@ $PRESETS_USAGE
 USAGE
 }
 
-sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab vesselWall=primitive heldForce=axial trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab vesselWall=primitive labWalls=move heldForce=axial trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -106,6 +110,7 @@ while [[ $# -gt 0 ]]; do
         --swirl) need "$@"; swirl="$2"; shift 2 ;;
         --filter-wall) need "$@"; filterWall="$2"; shift 2 ;;
         --vessel-wall) need "$@"; vesselWall="$2"; shift 2 ;;
+        --lab-walls) need "$@"; labWalls="$2"; shift 2 ;;
         --held-force) need "$@"; heldForce="$2"; shift 2 ;;
         --end) need "$@"; end="$2"; shift 2 ;;
         --np) need "$@"; np="$2"; shift 2 ;;
@@ -155,6 +160,8 @@ sprayZoneTurns=0; [[ "$sprayZone" == vessel ]] && sprayZoneTurns=1
 [[ "$vesselWall" == primitive || "$vesselWall" == mesh ]] || die "--vessel-wall must be primitive or mesh, got '$vesselWall'"
 [[ "$vesselWall" == mesh && "$frame" == lab ]] && die "--vessel-wall mesh (the STL at rest in the frame) needs --frame rotating; the lab frame always turns the STL"
 vesselMesh=0; [[ "$vesselWall" == mesh ]] && vesselMesh=1
+[[ "$labWalls" == move || "$labWalls" == primitive ]] || die "--lab-walls must be move or primitive, got '$labWalls'"
+[[ "$labWalls" == primitive && "$frame" != lab ]] && die "--lab-walls primitive (the lab frame's turning cylinder) needs --frame lab; the rotating frame's vessel is --vessel-wall"
 [[ "$heldForce" == axial || "$heldForce" == cartesian ]] || die "--held-force must be axial or cartesian, got '$heldForce'"
 heldForceAxial=1; [[ "$heldForce" == cartesian ]] && heldForceAxial=0
 [[ "$model" == A || "$model" == B ]] || die "--model must be A or B, got '$model'"
@@ -186,6 +193,7 @@ if [[ "$np" -gt 1 ]]; then mpi_launch "$np"; fi
 if [[ -z "$restart" ]]; then
     # the bed spun up at this run's G: cases/rfb-dem/run/<variant>-<frame> at 10 G, ...-G<G> otherwise
     bedDir="$ROOT/cases/rfb-dem/run/$variant-$frame"
+    [[ "$labWalls" == primitive ]] && bedDir+="-primitive"  # the bed spun up against the walls it runs with
     awk -v g="$G" 'BEGIN { exit !(g == 10) }' || bedDir="$bedDir-G$G"
     restart="$bedDir/bed_spunup.restart"
     # one spin-up per bed: a second driver that needs it waits for the first's
@@ -196,6 +204,7 @@ if [[ -z "$restart" ]]; then
         echo "Allrun: no spun-up bed at $restart: running cases/rfb-dem first (spin-up only, $G G)"
         demArgs=(--frame "$frame" --coat 0 --np "$np" --G "$G" --run-dir "$bedDir")
         [[ "$variant" == full ]] && demArgs+=(--full)
+        [[ "$labWalls" == primitive ]] && demArgs+=(--lab-walls primitive)
         "$ROOT/cases/rfb-dem/Allrun" "${demArgs[@]}" ||
             { status=$?; echo "Allrun: error: the spin-up (cases/rfb-dem/Allrun) failed with exit status $status" >&2; exit "$status"; }
     fi
@@ -208,6 +217,10 @@ info="$(dirname "$restart")/run_info.txt"
 depth=$(sed -n 's/^depth=//p' "$info"); periodic=$(sed -n 's/^periodic=//p' "$info")
 [[ -n "$depth" && -n "$periodic" ]] || die "$info lacks depth= or periodic="
 bedG=$(sed -n 's/^G=//p' "$info")
+bedLabWalls=$(sed -n 's/^lab_walls=//p' "$info")
+if [[ "$frame" == lab && -n "$bedLabWalls" && "$bedLabWalls" != "$labWalls" ]]; then
+    echo "Allrun: warning: the bed $restart was spun up with --lab-walls $bedLabWalls; this run has $labWalls (the wall contacts' history starts afresh)"
+fi
 # the DEM clock (and fix spray/coating's) continues from the spin-up: the coupled run starts at it
 clockOrigin=$(sed -n 's/^spinup=//p' "$info"); [[ -n "$clockOrigin" ]] || clockOrigin=0
 sprayOn=$("$PYTHON" -c "print('%.9g' % (float('$clockOrigin') + float('$coatStart')))")
@@ -264,7 +277,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@FILTERMESH@|$filterMesh|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
+        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@LABWALLS@|$labWalls|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"

@@ -19,6 +19,8 @@ CASES = [
     (RFB, ["--filter-wall", "wall"], "--filter-wall must be lab, lab-mesh or frame, got 'wall'"),
     (RFB, ["--filter-wall", "lab-mesh", "--frame", "lab"], "--filter-wall lab-mesh (the mesh turned against the frame) needs --frame rotating"),
     (RFB, ["--filter-wall", "frame", "--frame", "lab"], "--filter-wall frame (turning with the vessel) needs --frame rotating"),
+    (RFB, ["--lab-walls", "surface", "--frame", "lab"], "--lab-walls must be move or primitive, got 'surface'"),
+    (RFB, ["--lab-walls", "primitive"], "--lab-walls primitive (the lab frame's turning cylinder) needs --frame lab"),
     (DEM, ["--lab-walls", "spinning"], "--lab-walls expects move, surface or primitive, got 'spinning'"),
     (RFB, ["--held-force", "frozen"], "--held-force must be axial or cartesian, got 'frozen'"),
     (RFB, ["--vessel-wall", "smooth"], "--vessel-wall must be primitive or mesh, got 'smooth'"),
