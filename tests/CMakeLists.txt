@@ -109,6 +109,10 @@ set_tests_properties(filter_wall_effect_pipeline_quick PROPERTIES LABELS validat
 add_test(NAME coupled_frame_equivalence_divided_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --voidage divided --quick)
 set_tests_properties(coupled_frame_equivalence_divided_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
+# the coupled lab frame with the exact turning cylinder (--lab-walls primitive: its own spin-up)
+add_test(NAME coupled_frame_equivalence_lab_primitive_pipeline_quick
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/coupled_frame_equivalence.py --lab-walls primitive --quick)
+set_tests_properties(coupled_frame_equivalence_lab_primitive_pipeline_quick PROPERTIES LABELS validation TIMEOUT 3600 RUN_SERIAL TRUE)
 # Ours against stock DPMFoam on the FB slice (validation/fb_dpmfoam_compare.py); quick: 40-step runs
 # of both, post-processing and rfb-compare (the pipeline only; the committed full run is the result).
 add_test(NAME fb_dpmfoam_compare_pipeline_quick
