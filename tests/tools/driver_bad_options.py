@@ -60,6 +60,7 @@ CASES = [
     # the MPI launcher is $RFB_MPIEXEC (cases/common/driver_lib.sh): a missing one is named
     (RFB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
     (FB, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
+    (DPM, ["--np", "2"], "--np 2 needs the MPI launcher '/nonexistent/mpiexec'", {"RFB_MPIEXEC": "/nonexistent/mpiexec"}),
 ]
 
 
