@@ -214,6 +214,10 @@ add_test(NAME fb_reduced_coupled_case_stays_bounded_np2
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/cases/fb-paper/smoke_test.py --np 2 --end 0.02 --settle 0.2)
 set_tests_properties(fb_reduced_coupled_case_stays_bounded_np2 PROPERTIES LABELS integration
   PROCESSORS 2 TIMEOUT 900)
+# --seed N settles another bed (other initial velocities, the same lattice), reused only for its seed
+add_test(NAME fb_settle_seed_gives_another_bed
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/fb_settle_seed.py)
+set_tests_properties(fb_settle_seed_gives_another_bed PROPERTIES LABELS integration TIMEOUT 300)
 # The same FB slice with stock DPMFoam (cases/fb-dpmfoam/smoke_test.py): 30 steps from our settled
 # bed, every particle in the box, drop within [0.5, 5] bed weights, results/ readable (about 25 s).
 add_test(NAME fb_dpmfoam_case_runs_bounded_and_writes_results

@@ -37,10 +37,14 @@ $PRESETS_USAGE (the FB keeps its --cell)
   --ramp T           the gas inflow grows from 0 to u0 over T s (default 0.1, as the RFB's; 0: at once)
   --restart FILE     settled DEM bed with run_info.txt next to it (default:
                      bed_settled.restart of the settle folder, made when missing or when its
-                     depth, height or settle time differ from the options)
+                     depth, height, settle time or seed differ from the options)
+  --seed N           random seed of the initial lattice's velocities (make_initial_bed.py --seed;
+                     default its own): another seed settles another bed of the same statistics, for
+                     the seed-to-seed spread of a result (settle folder -S<N>)
   --settle T         settle time of the DEM-only step in s (default 0.5)
   --settle-dir DIR   folder of the settle step (default cases/fb-paper/run/settle-<variant>, with
-                     -T<settle>-H<height>-D<depth> appended when these are not the defaults)
+                     -T<settle>-H<height>-D<depth> appended when these are not the defaults, -S<seed>
+                     for --seed)
   --settle-only      stop after the settle step
   --height H         box height (gas outlet, DEM lid) in m (default 0.25)
   --slice-depth D    depth of the reduced slice in m (default 0.006 = 3 d)
@@ -66,7 +70,7 @@ USAGE
 
 caseDir="" variant=full multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 ramp=0.1 restart=""
 settle=0.5 settleOnly=0 height=0.25 heightSet=0 sliceDepth=0.006 cell=0.005 plenum=0 coneHeight=0.048 halfAngle=30
-write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0 smoothing=0
+write="" dumpEvery="" runDir="" settleDir="" coatStart="" trackSeed=1 resume=0 smoothing=0 seed=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -88,6 +92,7 @@ while [[ $# -gt 0 ]]; do
         --restart) need "$@"; restart="$2"; shift 2 ;;
         --settle) need "$@"; settle="$2"; shift 2 ;;
         --settle-only) settleOnly=1; shift ;;
+        --seed) need "$@"; seed="$2"; shift 2 ;;
         --settle-dir) need "$@"; settleDir="$2"; shift 2 ;;
         --height) need "$@"; height="$2"; heightSet=1; shift 2 ;;
         --slice-depth) need "$@"; sliceDepth="$2"; shift 2 ;;
@@ -107,6 +112,8 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; positive --umf-multiple "$multiple"; integer --np "$np"; integer --steps "$steps"
+[[ -z "$seed" ]] || integer --seed "$seed"
+[[ -n "$seed" && -n "$restart" ]] && die "--seed settles a new bed; it does not apply to --restart FILE (a bed already settled)"
 positive --settle "$settle"; positive --height "$height"; positive --slice-depth "$sliceDepth"
 positive --cell "$cell"; [[ "$plenum" =~ ^[0-9]+$ ]] || die "--plenum expects a non-negative integer, got '$plenum'"
 positive --cone-height "$coneHeight"; number --half-angle "$halfAngle"
@@ -149,6 +156,7 @@ if [[ -z "$restart" ]]; then
         settleDir="$caseDir/run/settle-$variant"
         same "$settle" 0.5 && same "$height" 0.25 && { [[ "$variant" == full ]] || same "$depth" 0.006; } ||
             settleDir+="-T$settle-H$height-D$depth"
+        [[ -n "$seed" ]] && settleDir+="-S$seed"
     fi
     restart="$settleDir/bed_settled.restart"
     info="$settleDir/run_info.txt"
@@ -158,16 +166,17 @@ if [[ -z "$restart" ]]; then
     exec 8> "$settleDir.lock"
     flock 8 || die "cannot lock $settleDir.lock"
     if [[ -f "$restart" && -f "$info" ]] && same "$(key depth "$info")" "$depth" && same "$(key height "$info")" "$height" \
-        && same "$(key settle "$info")" "$settle" && [[ -n "$(key bed_height "$info")" ]]; then
+        && same "$(key settle "$info")" "$settle" && [[ "$(key seed "$info")" == "$seed" ]] \
+        && [[ -n "$(key bed_height "$info")" ]]; then
         echo "Allrun: using the settled bed $restart"
     else
         mkdir -p "$settleDir"; settleDir="$(cd "$settleDir" && pwd)"
         rm -f "$settleDir"/{bed_initial.data,bed_initial.json,bed_settled.restart,bed_settled.dump,log.liggghts,screen.txt,run_info.txt,profile.csv,settle.png}
         geo=(--depth "$depth" --height "$height"); [[ "$periodic" == 1 ]] && geo+=(--periodic)
-        "$PYTHON" "$FBDIR/make_initial_bed.py" --out "$settleDir/bed_initial.data" "${geo[@]}"
+        "$PYTHON" "$FBDIR/make_initial_bed.py" --out "$settleDir/bed_initial.data" "${geo[@]}" ${seed:+--seed "$seed"}
         N=$("$PYTHON" -c "import json; print(json.load(open('$settleDir/bed_initial.json'))['N'])")
-        printf "variant=%s\ndepth=%s\nperiodic=%s\nheight=%s\nsettle=%s\nnp=%s\n" \
-            "$variant" "$depth" "$periodic" "$height" "$settle" "$np" > "$settleDir/run_info.txt"
+        printf "variant=%s\ndepth=%s\nperiodic=%s\nheight=%s\nsettle=%s\nseed=%s\nnp=%s\n" \
+            "$variant" "$depth" "$periodic" "$height" "$settle" "$seed" "$np" > "$settleDir/run_info.txt"
         echo "Allrun: settling $N particles under gravity for $settle s ($variant, depth $depth m, np $np) -> $settleDir"
         start=$(date +%s.%N)
         "${launch[@]}" "$BIN/liggghts-rfb" -in "$FBDIR/DEM/in.settle" -log "$settleDir/log.liggghts" \

@@ -47,6 +47,8 @@ CASES = [
     (FB, ["--dem-dt", "-1e-5"], "--dem-dt expects a non-negative number, got '-1e-5'"),
     (FB, ["--kn", "0"], "--kn must be > 0, got '0'"),
     (FB, ["--guards", "maybe"], "--guards must be stop or warn, got 'maybe'"),
+    (FB, ["--seed", "0"], "--seed expects a positive integer, got '0'"),
+    (FB, ["--seed", "2", "--restart", "bed.restart"], "--seed settles a new bed; it does not apply to --restart FILE"),
     (FB, ["--voidage-smoothing", "wide"], "--voidage-smoothing expects a non-negative number, got 'wide'"),
     (FB, ["--coat-start", "soon"], "--coat-start expects a non-negative number, got 'soon'"),
     (FB, ["--track-seed", "0"], "--track-seed expects a positive integer, got '0'"),
