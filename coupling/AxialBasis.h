@@ -12,9 +12,19 @@
 // what the gas gave, in either frame, and a force along the axis stays along it.
 #pragma once
 
+#include <cmath>
+
 #include "Vector3.h"
 
 namespace rfb {
+
+// An axis made unit once, axis / |axis| (any length > 0, else std::invalid_argument): fix
+// cfd/force builds a basis for every particle at every DEM step (8.5 % of a coupled run's samples
+// when each basis normalised the axis again, docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds).
+struct UnitAxis {
+    explicit UnitAxis(const Vector3& axis);
+    Vector3 direction;
+};
 
 class AxialBasis {
 public:
@@ -22,7 +32,10 @@ public:
     // On the axis itself (radial distance below 1e-12 of |point - origin| + 1) the radial
     // direction is undefined: a fixed perpendicular of the axis is taken, the same every time,
     // so that a particle that stays there keeps its force.
-    AxialBasis(const Vector3& axis, const Vector3& origin, const Vector3& point);
+    AxialBasis(const Vector3& axis, const Vector3& origin, const Vector3& point)
+        : AxialBasis(UnitAxis(axis), origin, point) {}
+    // The same basis, bit for bit, from the axis made unit once (inline: the per-particle path).
+    AxialBasis(const UnitAxis& axis, const Vector3& origin, const Vector3& point);
 
     const Vector3& radial() const { return radial_; }          // e_r, unit, perpendicular to the axis
     const Vector3& tangential() const { return tangential_; }  // e_t = e_a x e_r
@@ -34,7 +47,35 @@ public:
     Vector3 vector(const Vector3& c) const;
 
 private:
+    void onAxis();  // the fixed perpendicular of the axis as radial_
     Vector3 radial_, tangential_, axial_;
 };
+
+inline AxialBasis::AxialBasis(const UnitAxis& axis, const Vector3& origin, const Vector3& point)
+    : axial_(axis.direction)
+{
+    const Vector3 offset = point - origin;
+    const double along = dot(offset, axial_);
+    const Vector3 radial = offset - axial_ * along;
+    const double r = norm(radial);
+    // The test is r > 1e-12 (|offset| + 1). Since |offset| <= r + |along|, the first bound
+    // settles it without a second square root for every point off the axis; the exact one
+    // decides the rest.
+    if (r > 1e-12 * (r + std::fabs(along) + 1.0) || r > 1e-12 * (norm(offset) + 1.0))
+        radial_ = radial / r;
+    else
+        onAxis();
+    tangential_ = cross(axial_, radial_);
+}
+
+inline Vector3 AxialBasis::components(const Vector3& v) const
+{
+    return {dot(v, radial_), dot(v, tangential_), dot(v, axial_)};
+}
+
+inline Vector3 AxialBasis::vector(const Vector3& c) const
+{
+    return radial_ * c.x + tangential_ * c.y + axial_ * c.z;
+}
 
 }  // namespace rfb

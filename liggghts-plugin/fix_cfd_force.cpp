@@ -107,8 +107,9 @@ void FixCfdForce::forcesSet()
   double **force = forces();
   double **held = held_->array_atom;
   double **x = atom->x;
+  const rfb::UnitAxis unit(axis_);  // made unit once, not per particle
   for (int i = 0; i < atom->nlocal; i++) {
-    const rfb::AxialBasis basis(axis_, origin_, {x[i][0], x[i][1], x[i][2]});
+    const rfb::AxialBasis basis(unit, origin_, {x[i][0], x[i][1], x[i][2]});
     const rfb::Vector3 c = basis.components({force[i][0], force[i][1], force[i][2]});
     held[i][0] = c.x; held[i][1] = c.y; held[i][2] = c.z;
   }
@@ -142,11 +143,12 @@ void FixCfdForce::add(int column)
   const int *mask = atom->mask;
   const bool turn = axial_ && column == 0;
   double **held = turn ? held_->array_atom : nullptr;
+  const rfb::UnitAxis unit(turn ? axis_ : rfb::Vector3{0, 0, 1});  // made unit once, not per particle
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
       double add[3] = {force[i][column], force[i][column + 1], force[i][column + 2]};
       if (turn) {
-        const rfb::Vector3 v = rfb::AxialBasis(axis_, origin_, {x[i][0], x[i][1], x[i][2]})
+        const rfb::Vector3 v = rfb::AxialBasis(unit, origin_, {x[i][0], x[i][1], x[i][2]})
                                    .vector({held[i][0], held[i][1], held[i][2]});
         add[0] = v.x; add[1] = v.y; add[2] = v.z;
       }

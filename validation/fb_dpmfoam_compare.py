@@ -3,7 +3,9 @@
 on the FB slice: both runs' coating counted the same way from their particle positions
 (cases/fb-dpmfoam/post.py, every 1.5 ms, the same spray start), on their common time window, then
 rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, thinned), compare/
-(rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json.
+(rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json; and the
+never-coated tail of every run: NAME.first_entries.csv (post.py --first-entries), tail.csv (all
+runs) and tail.png (the never-coated share against time, the first entries per 0.25 s).
 
     validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2[,RUN3...]]
                                      [--dpmfoam-spread RUN2[,RUN3...]]
@@ -11,10 +13,11 @@ rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, th
                                                  # its spreads: each run against itself, which must agree
 
 --spread RUN2[,RUN3...]: more runs of ours that differ from --ours only in the last bits (e.g. on
-2 or 3 ranks instead of 1), each post-processed the same way into spread/oursK and compared with
+2 or 3 ranks instead of 1) or in the seed of the settled bed (cases/fb-paper/Allrun --seed N), each post-processed the same way into spread/oursK and compared with
 --ours by rfb-compare (spread/compareK/, K = 2, 3, ...): the chaotic spread of one solver, against
 which the two solvers' differences are read (a bed that differs in the last bit differs in detail).
---dpmfoam-spread RUN2[,RUN3...]: the same for DPMFoam (e.g. serial against --dpmfoam's 2 ranks):
+--dpmfoam-spread RUN2[,RUN3...]: the same for DPMFoam (e.g. serial against --dpmfoam's 2 ranks, or
+from the bed of another seed: Allrun --settle-dir ../fb-paper/run/settle-reduced-S2):
 spread/dpmfoamK and spread/dpmfoam-compareK/ (--dpmfoam against run K).
 
 The runs themselves (full mode; each made when missing, DPMFoam resumable in pieces):
@@ -58,6 +61,46 @@ def last_sample_time(run, liggghts):
     return float(out.stdout.split()[-1])
 
 
+def tail_report(out, runs):
+    """The never-coated tail of every run: tail.csv (each run's first entries into the zone and
+    where the bubbles rise, per window; post.py --first-entries) and tail.png (the never-coated
+    share against time, and the first entries per window)."""
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows, fig = [], plt.figure(figsize=(10, 4))
+    ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
+    for name, run in runs:
+        label = "%s (%s)" % (name, os.path.basename(run))
+        c = np.genfromtxt(os.path.join(out, name, "coating.csv"), delimiter=",", names=True, ndmin=1)
+        style = "-" if "dpmfoam" in name else "--"
+        ax1.semilogy(c["time"], np.maximum(c["never_coated"], 1e-4), style, label=label)
+        with open(os.path.join(out, name + ".first_entries.csv")) as f:
+            lines = f.read().split("\n")
+        for line in lines[1:]:
+            if line:
+                rows.append("%s,%s,%s" % (name, run, line))
+        fe = np.genfromtxt(os.path.join(out, name + ".first_entries.csv"), delimiter=",", names=True, ndmin=1)
+        if fe.size:
+            ax2.step(np.append(fe["t_start"], fe["t_end"][-1]), np.append(fe["first_entries"], fe["first_entries"][-1]),
+                     where="post", linestyle=style, label=label)
+    ax1.set_xlabel("t (s, gas clock)")
+    ax1.set_ylabel("never coated (share of the bed)")
+    ax1.grid(True, which="both", alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set_xlabel("t (s)")
+    ax2.set_ylabel("first entries into the spray zone per window")
+    ax2.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "tail.png"), dpi=110)
+    plt.close(fig)
+    with open(os.path.join(out, "tail.csv.tmp"), "w") as f:
+        f.write("name,run,t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right\n")
+        f.write("".join(r + "\n" for r in rows))
+    os.replace(os.path.join(out, "tail.csv.tmp"), os.path.join(out, "tail.csv"))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--ours", default=os.path.join(CASE, "run", "ours-4s"))
@@ -67,8 +110,8 @@ def main():
     ap.add_argument("--until", type=float, help="end of the common window (default: the shorter run's end)")
     ap.add_argument("--out", default=None, help="default validation/results/fb-dpmfoam (quick: a temporary folder)")
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--spread", metavar="RUN2[,RUN3...]", help="more runs of ours (last-bit differences): their spread")
-    ap.add_argument("--dpmfoam-spread", metavar="RUN2[,RUN3...]", help="more runs of DPMFoam (last-bit differences): its spread")
+    ap.add_argument("--spread", metavar="RUN2[,RUN3...]", help="more runs of ours (last-bit or seed differences): their spread")
+    ap.add_argument("--dpmfoam-spread", metavar="RUN2[,RUN3...]", help="more runs of DPMFoam (last-bit or seed differences): its spread")
     a = ap.parse_args()
     work = None
     if a.quick:
@@ -112,8 +155,22 @@ def main():
         runs_to_post.append((run, os.path.join("spread", "dpmfoam%d" % k), []))
     for run, name, flag in runs_to_post:
         if sh([PY, os.path.join(CASE, "post.py"), run] + flag + ["--coat-start", repr(coat), "--until", repr(until),
-              "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name)], env=env(), stdout=subprocess.DEVNULL) != 0:
+              "--cm-every", repr(cm_every), "--out", os.path.join(a.out, name),
+              "--first-entries", os.path.join(a.out, name + ".first_entries.csv"),
+              "--window", "0.002" if a.quick else "0.25"],
+              env=env(), stdout=subprocess.DEVNULL) != 0:
             sys.exit("fb_dpmfoam_compare.py: post.py failed on %s" % run)
+    tail_report(a.out, [(name, os.path.relpath(run, ROOT)) for run, name, _ in runs_to_post])
+    if a.quick:  # every run has its windows, and a spread run that is the run itself has the same ones
+        def windows(name):
+            with open(os.path.join(a.out, name + ".first_entries.csv")) as f:
+                return f.read().split("\n")[1:]
+        for first, name, k in ((a.ours, "ours", 2), (a.dpmfoam, "dpmfoam", 2)):
+            if not [w for w in windows(name) if w]:
+                sys.exit("fb_dpmfoam_compare.py: quick: no first-entry windows for %s" % name)
+            other = os.path.join("spread", "%s%d" % (name, k))
+            if os.path.exists(os.path.join(a.out, other + ".first_entries.csv")) and windows(other) != windows(name):
+                sys.exit("fb_dpmfoam_compare.py: quick: the first entries of %s differ from the same run's %s" % (other, name))
     status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"), os.path.join(a.out, "dpmfoam"),
                  "--out", os.path.join(a.out, "compare")], env=env())
     if status not in (0, 1):

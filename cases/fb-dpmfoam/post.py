@@ -18,6 +18,13 @@ LIGGGHTS id in both (DPMFoam's parcels are matched to the positions file at the 
 then followed by origProc/origId). Writes RUN/results/ (coating at every sample, particles_cm
 every 0.1 s and at the end, circulation by rfbcoating.circulation with the 10 ms gap, pressure
 drop, bed height = 99th percentile of the centre heights at every sample) and RUN/summary.json.
+
+--first-entries FILE also writes, for each --window (0.25 s) from the spray start, how the bed
+feeds the spray zone: the particles that enter it for the first time (the fall of the never-coated
+share, times N), the samples in the zone, and where the bubbles rise: the mean x of the particles
+moving up faster than 0.3 m/s below 10 mm above the settled bed surface, and their share at x > 0.
+It shows why the never-coated share, a first-passage statistic, differs more between two runs of a
+chaotic bed than C_m's mean does (validation/results/fb-dpmfoam/REPORT.md).
 """
 import argparse
 import glob
@@ -137,6 +144,29 @@ def coating_mass(times, frames, cone, coat_start):
     return np.cumsum(counted * (dt / DEM_STEP)[:, None], axis=0), inside
 
 
+def first_entry_windows(times, frames, cms, inside, bed, coat_start, window, rise_speed=0.3, rise_above=0.01):
+    """Rows (window start, window end, first entries, zone samples, rising particle-samples, their
+    mean x in m, their share at x > 0): the windows of length `window` from coat_start to the last
+    sample (a last window shorter by more than 2 % is dropped: a run that ends 2.5 ms before a whole
+    window keeps it)."""
+    coated = cms > 0
+    ever = coated[-1]
+    first = np.where(ever, times[np.argmax(coated, axis=0)], np.inf)
+    vz = np.diff(frames[..., 2], axis=0) / np.diff(times)[:, None]
+    rows, a = [], coat_start
+    while a + window <= times[-1] + 0.02 * window:
+        w = (times > a + 1e-9) & (times <= a + window + 1e-9)
+        wv = w[1:]  # the velocity between samples k and k+1 belongs to k+1
+        x, z = frames[1:][wv][..., 0], frames[1:][wv][..., 2]
+        rising = (vz[wv] > rise_speed) & (z < bed + rise_above)
+        xr = x[rising]
+        rows.append((a, a + window, int(np.count_nonzero((first > a + 1e-9) & (first <= a + window + 1e-9))),
+                     int(np.count_nonzero(inside[w])), int(xr.size),
+                     float(np.mean(xr)) if xr.size else float("nan"), float(np.mean(xr > 0)) if xr.size else float("nan")))
+        a += window
+    return rows
+
+
 def pressure_drop_dpmfoam(run, rho, g, height):
     def series(name):
         rows = []
@@ -165,7 +195,12 @@ def main(argv=None):
     ap.add_argument("--until", type=float, help="use the samples up to this time only (s, gas clock)")
     ap.add_argument("--cm-every", type=float, default=0.1, help="interval of the particles_cm.csv rows, s (default 0.1)")
     ap.add_argument("--check", action="store_true", help="--liggghts: compare the sampled C_m with the fix's own")
+    ap.add_argument("--first-entries", metavar="FILE", help="CSV of first entries into the zone and where the bubbles "
+                    "rise, per --window from the spray start")
+    ap.add_argument("--window", type=float, default=0.25, help="window of --first-entries, s (default 0.25)")
     a = ap.parse_args(argv)
+    if not a.window > 0:
+        sys.exit("post.py: --window must be > 0, got %g" % a.window)
     run = os.path.abspath(a.run)
     try:
         if a.liggghts:
@@ -217,6 +252,14 @@ def main(argv=None):
                   coating=coating.coating_rows(times[rows_t], cms[rows_t]),
                   particles_cm=coating.particles_rows(times[cm_times], ids, cms[cm_times]),
                   circulation=circ, pressure_drop=list(zip(pt, dp)), bed_height=bed_h)
+    if a.first_entries:
+        rows = first_entry_windows(times, frames, cms, inside, bed, coat_start, a.window)
+        tmp = a.first_entries + ".tmp"
+        with open(tmp, "w") as f:
+            f.write("t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right\n")
+            for r in rows:
+                f.write("%.6g,%.6g,%d,%d,%d,%.6g,%.6g\n" % r)
+        os.replace(tmp, a.first_entries)  # never left half written
     iv = np.array([r[1] for r in circ])
     final = cms[-1]
     half = pt >= pt[-1] / 2

@@ -72,3 +72,42 @@ TEST(AxialBasis, zero_axis_is_refused)
 {
     EXPECT_THROW(AxialBasis({0, 0, 0}, {0, 0, 0}, {1, 0, 0}), std::invalid_argument);
 }
+
+// The per-particle path (an axis made unit once) gives the basis of the original formula to the
+// bit: radial = (offset - a (offset . a)) / r where r > 1e-12 (|offset| + 1), a = axis / |axis|;
+// points from the RFB's radii down to the axis' rounding, and on it. The fix's trajectories (and
+// the golden coupled outputs) rest on it.
+TEST(AxialBasis, unit_axis_path_is_the_formula_to_the_bit)
+{
+    const Vector3 axes[] = {{0, 1, 0}, {0, 2.0, 0}, {0.3, -1.0, 0.2}, {1e-3, 5.0, -2e-3}};
+    const Vector3 origin{0.01, -0.02, 0.003};
+    unsigned state = 12345u;
+    auto uniform = [&state]() { state = state * 1664525u + 1013904223u; return (state >> 8) * (1.0 / 16777216.0) - 0.5; };
+    for (const Vector3& axis : axes) {
+        const rfb::UnitAxis unit(axis);
+        const Vector3 a = axis / rfb::norm(axis);
+        for (int k = 0; k < 2000; k++) {
+            const double scale = std::pow(10.0, -14.0 * (k % 8) / 7.0) * 0.12;  // 0.12 m down to 1e-15 m off the axis
+            const Vector3 along = a * (0.05 * uniform());
+            const Vector3 point = origin + along + Vector3{uniform(), uniform(), uniform()} * scale;
+            const AxialBasis viaUnit(unit, origin, point), viaAxis(axis, origin, point);
+            const Vector3 offset = point - origin;
+            const Vector3 radial = offset - a * rfb::dot(offset, a);
+            const double r = rfb::norm(radial);
+            for (const AxialBasis* b : {&viaUnit, &viaAxis}) {
+                EXPECT_EQ(b->axial().x, a.x); EXPECT_EQ(b->axial().y, a.y); EXPECT_EQ(b->axial().z, a.z);
+                if (r > 1e-12 * (rfb::norm(offset) + 1.0)) {
+                    const Vector3 e = radial / r;
+                    ASSERT_EQ(b->radial().x, e.x) << "point " << k;
+                    ASSERT_EQ(b->radial().y, e.y) << "point " << k;
+                    ASSERT_EQ(b->radial().z, e.z) << "point " << k;
+                } else {
+                    EXPECT_NEAR(rfb::dot(b->radial(), a), 0.0, 1e-15);  // the fixed perpendicular
+                }
+            }
+            EXPECT_EQ(viaUnit.radial().x, viaAxis.radial().x);
+            EXPECT_EQ(viaUnit.tangential().z, viaAxis.tangential().z);
+        }
+    }
+    EXPECT_THROW(rfb::UnitAxis({0, 0, 0}), std::invalid_argument);
+}
