@@ -13,8 +13,8 @@ runs) and tail.png (the never-coated share against time, the first entries per 0
                                                  # its spreads: each run against itself, which must agree
 
 --spread RUN2[,RUN3...]: more runs of ours that differ from --ours only in the last bits (e.g. on
-2 or 3 ranks instead of 1) or in the seed of the settled bed (cases/fb-paper/Allrun --seed N), each post-processed the same way into spread/oursK and compared with
---ours by rfb-compare (spread/compareK/, K = 2, 3, ...): the chaotic spread of one solver, against
+2 or 3 ranks instead of 1) or in the seed of the settled bed (cases/fb-paper/Allrun --seed N),
+each post-processed the same way into spread/oursK and compared with --ours by rfb-compare (spread/compareK/, K = 2, 3, ...): the chaotic spread of one solver, against
 which the two solvers' differences are read (a bed that differs in the last bit differs in detail).
 --dpmfoam-spread RUN2[,RUN3...]: the same for DPMFoam (e.g. serial against --dpmfoam's 2 ranks, or
 from the bed of another seed: Allrun --settle-dir ../fb-paper/run/settle-reduced-S2):
@@ -77,12 +77,10 @@ def tail_report(out, runs):
         style = "-" if "dpmfoam" in name else "--"
         ax1.semilogy(c["time"], np.maximum(c["never_coated"], 1e-4), style, label=label)
         with open(os.path.join(out, name + ".first_entries.csv")) as f:
-            lines = f.read().split("\n")
-        for line in lines[1:]:
-            if line:
-                rows.append("%s,%s,%s" % (name, run, line))
-        fe = np.genfromtxt(os.path.join(out, name + ".first_entries.csv"), delimiter=",", names=True, ndmin=1)
-        if fe.size:
+            lines = [line for line in f.read().split("\n") if line]
+        rows += ["%s,%s,%s" % (name, run, line) for line in lines[1:]]
+        if len(lines) > 1:
+            fe = np.genfromtxt(lines, delimiter=",", names=True, ndmin=1)
             ax2.step(np.append(fe["t_start"], fe["t_end"][-1]), np.append(fe["first_entries"], fe["first_entries"][-1]),
                      where="post", linestyle=style, label=label)
     ax1.set_xlabel("t (s, gas clock)")
