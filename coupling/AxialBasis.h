@@ -18,9 +18,10 @@
 
 namespace rfb {
 
-// An axis made unit once, axis / |axis| (any length > 0, else std::invalid_argument): fix
-// cfd/force builds a basis for every particle at every DEM step (8.5 % of a coupled run's samples
-// when each basis normalised the axis again, docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds).
+// An axis made unit once, axis / |axis| (any length > 0, else std::invalid_argument). Why: fix
+// cfd/force builds a basis for every particle at every DEM step; built from the raw axis, with
+// the axis normalised each time and out of line, the bases took 8.5 % of a coupled run's samples
+// (docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds).
 struct UnitAxis {
     explicit UnitAxis(const Vector3& axis);
     Vector3 direction;
