@@ -3,7 +3,9 @@
 on the FB slice: both runs' coating counted the same way from their particle positions
 (cases/fb-dpmfoam/post.py, every 1.5 ms, the same spray start), on their common time window, then
 rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, thinned), compare/
-(rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json; and the
+(rfb-compare's report.md and plots), stamp.json (commands, commit, date) and summary.json; with
+spread runs, compare-within-spread/: the same comparison with each metric's tolerance the largest
+difference between two runs of one solver (spread_tolerances.json); and the
 never-coated tail of every run: NAME.first_entries.csv (post.py --first-entries), tail.csv (all
 runs) and tail.png (the never-coated share against time, the first entries per 0.25 s).
 
@@ -59,6 +61,18 @@ def last_sample_time(run, liggghts):
     if out.returncode != 0:
         sys.exit("fb_dpmfoam_compare.py: cannot read the samples of %s: %s" % (run, out.stderr[-500:]))
     return float(out.stdout.split()[-1])
+
+
+def spread_tolerances(metrics_files):
+    """Metric name -> the largest |difference| that rfb-compare found between two runs of one
+    solver (its metrics.json files); metrics that were n/a in all of them are left out (auto)."""
+    largest = {}
+    for path in metrics_files:
+        with open(path) as f:
+            for m in json.load(f)["metrics"]:
+                if m.get("difference") is not None:
+                    largest[m["name"]] = max(largest.get(m["name"], 0.0), abs(float(m["difference"])))
+    return largest
 
 
 def tail_report(out, runs):
@@ -185,6 +199,23 @@ def main():
             if a.quick and run == first and statuses[-1] != 0:
                 sys.exit("fb_dpmfoam_compare.py: the quick run %s against itself differs (rfb-compare exit %d)"
                          % (run, statuses[-1]))
+    spread_tolerance_status = None
+    within = [os.path.join(a.out, "spread", "%s%d" % (compare, k), "metrics.json")
+              for compare, runs in (("compare", spread), ("dpmfoam-compare", dpm_spread)) for k in range(2, 2 + len(runs))]
+    if within:
+        # the solvers against each other within the spread of one solver: each metric's tolerance
+        # is the largest difference between two runs of one solver (spread_tolerances.json)
+        tolerances = spread_tolerances(within)
+        if a.quick and (not tolerances or any(tolerances.values())):  # each spread run is the run itself
+            sys.exit("fb_dpmfoam_compare.py: quick: a run against itself must give zero tolerances, got %s" % tolerances)
+        with open(os.path.join(a.out, "spread_tolerances.json"), "w") as f:
+            json.dump(tolerances, f, indent=1, sort_keys=True)
+        spread_tolerance_status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"),
+                                      os.path.join(a.out, "dpmfoam"), "--tolerances",
+                                      os.path.join(a.out, "spread_tolerances.json"), "--out",
+                                      os.path.join(a.out, "compare-within-spread")], env=env())
+        if spread_tolerance_status not in (0, 1):
+            sys.exit("fb_dpmfoam_compare.py: rfb-compare with the spread's tolerances failed (%d)" % spread_tolerance_status)
     summaries = {}
     for name in ("ours", "dpmfoam"):
         with open(os.path.join(a.out, name + ".summary.json")) as f:
@@ -193,7 +224,8 @@ def main():
              "commit": subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip(),
              "command": " ".join(["validation/fb_dpmfoam_compare.py"] + sys.argv[1:]),
              "ours_run": os.path.relpath(a.ours, ROOT), "dpmfoam_run": os.path.relpath(a.dpmfoam, ROOT),
-             "window_s": [0.0, until], "coating_start_s": coat, "rfb_compare_exit": status}
+             "window_s": [0.0, until], "coating_start_s": coat, "rfb_compare_exit": status,
+             "within_spread_rfb_compare_exit": spread_tolerance_status}
     if spread:
         stamp.update({"spread_runs": [os.path.relpath(run, ROOT) for run in spread], "spread_rfb_compare_exit": spread_status})
     if dpm_spread:
