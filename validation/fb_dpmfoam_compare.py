@@ -183,25 +183,29 @@ def main():
             other = os.path.join("spread", "%s%d" % (name, k))
             if os.path.exists(os.path.join(a.out, other + ".first_entries.csv")) and windows(other) != windows(name):
                 sys.exit("fb_dpmfoam_compare.py: quick: the first entries of %s differ from the same run's %s" % (other, name))
-    status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"), os.path.join(a.out, "dpmfoam"),
-                 "--out", os.path.join(a.out, "compare")], env=env())
+    def compare(first, second, out, *extra):
+        """rfb-compare of two result folders of --out, run inside it: its reports name the
+        folders as they lie there (ours, spread/ours2), not by this machine's paths"""
+        return sh([os.path.join(os.path.abspath(build_bin()), "rfb-compare"), first, second, "--out", out, *extra],
+                  env=env(), cwd=a.out)
+
+    status = compare("ours", "dpmfoam", "compare")
     if status not in (0, 1):
         sys.exit("fb_dpmfoam_compare.py: rfb-compare failed (%d)" % status)
     spread_status, dpm_spread_status = [], []
-    for first, runs, name, compare, statuses in ((a.ours, spread, "ours", "compare", spread_status),
-                                                 (a.dpmfoam, dpm_spread, "dpmfoam", "dpmfoam-compare", dpm_spread_status)):
+    for first, runs, name, label, statuses in ((a.ours, spread, "ours", "compare", spread_status),
+                                               (a.dpmfoam, dpm_spread, "dpmfoam", "dpmfoam-compare", dpm_spread_status)):
         for k, run in enumerate(runs, 2):
-            statuses.append(sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, name),
-                                os.path.join(a.out, "spread", "%s%d" % (name, k)), "--out",
-                                os.path.join(a.out, "spread", "%s%d" % (compare, k))], env=env()))
+            statuses.append(compare(name, os.path.join("spread", "%s%d" % (name, k)),
+                                    os.path.join("spread", "%s%d" % (label, k))))
             if statuses[-1] not in (0, 1):
                 sys.exit("fb_dpmfoam_compare.py: rfb-compare of the spread run %s failed (%d)" % (run, statuses[-1]))
             if a.quick and run == first and statuses[-1] != 0:
                 sys.exit("fb_dpmfoam_compare.py: the quick run %s against itself differs (rfb-compare exit %d)"
                          % (run, statuses[-1]))
     spread_tolerance_status = None
-    within = [os.path.join(a.out, "spread", "%s%d" % (compare, k), "metrics.json")
-              for compare, runs in (("compare", spread), ("dpmfoam-compare", dpm_spread)) for k in range(2, 2 + len(runs))]
+    within = [os.path.join(a.out, "spread", "%s%d" % (label, k), "metrics.json")
+              for label, runs in (("compare", spread), ("dpmfoam-compare", dpm_spread)) for k in range(2, 2 + len(runs))]
     if within:
         # the solvers against each other within the spread of one solver: each metric's tolerance
         # is the largest difference between two runs of one solver (spread_tolerances.json)
@@ -210,10 +214,8 @@ def main():
             sys.exit("fb_dpmfoam_compare.py: quick: a run against itself must give zero tolerances, got %s" % tolerances)
         with open(os.path.join(a.out, "spread_tolerances.json"), "w") as f:
             json.dump(tolerances, f, indent=1, sort_keys=True)
-        spread_tolerance_status = sh([os.path.join(build_bin(), "rfb-compare"), os.path.join(a.out, "ours"),
-                                      os.path.join(a.out, "dpmfoam"), "--tolerances",
-                                      os.path.join(a.out, "spread_tolerances.json"), "--out",
-                                      os.path.join(a.out, "compare-within-spread")], env=env())
+        spread_tolerance_status = compare("ours", "dpmfoam", "compare-within-spread",
+                                          "--tolerances", "spread_tolerances.json")
         if spread_tolerance_status not in (0, 1):
             sys.exit("fb_dpmfoam_compare.py: rfb-compare with the spread's tolerances failed (%d)" % spread_tolerance_status)
     summaries = {}

@@ -5,7 +5,8 @@ half-angle 45 deg: inside where |x| <= 0.1 - z), the settled bed's surface at 0.
   A enters the zone at 0.3 s and stays; B enters at 0.7 s; C never does; D rises at 0.4 m/s at
   x = -0.08 m (outside the cone) through z = 0.04 m (below the bed surface + 10 mm) at 0.1 s, then is above it.
 Windows of 0.5 s from the spray start 0: (0, 0.5] has A's first entry, A's 3 zone samples and D's
-one rising sample at x = -0.08; (0.5, 1.0] has B's first entry, 5 + 4 zone samples, no rising one."""
+one rising sample at x = -0.08; (0.5, 1.0] has B's first entry, 5 + 4 zone samples, no rising one.
+A --window of 0 is refused with its message before any run is read."""
 import importlib.util
 import math
 import os
@@ -46,6 +47,11 @@ class FirstEntryWindows(unittest.TestCase):
         cone = {"apex": [0.0, 0.0, 0.1], "axis": [0.0, 0.0, -1.0], "height": 0.1, "half_angle_deg": 45.0}
         cms, inside = post.coating_mass(times, frames, cone, 0.0)
         self.assertEqual(len(post.first_entry_windows(times, frames, cms, inside, 0.05, 0.0, 0.5)), 1)
+
+    def test_window_must_be_positive(self):
+        with self.assertRaises(SystemExit) as e:
+            post.main(["no-such-run", "--first-entries", "fe.csv", "--window", "0"])
+        self.assertEqual(str(e.exception.code), "post.py: --window must be > 0, got 0")
 
 
 if __name__ == "__main__":
