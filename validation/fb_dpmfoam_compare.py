@@ -7,7 +7,8 @@ rfb-compare ours DPMFoam. Writes to --out: ours/ and dpmfoam/ (rfb-results/1, th
 spread runs, compare-within-spread/: the same comparison with each metric's tolerance the largest
 difference between two runs of one solver (spread_tolerances.json); and the
 never-coated tail of every run: NAME.first_entries.csv (post.py --first-entries), tail.csv (all
-runs) and tail.png (the never-coated share against time, the first entries per 0.25 s).
+runs), tail_summary.csv (per run: where the never-coated particles are, the tail's e-folding
+times) and tail.png (the never-coated share against time, the first entries per 0.25 s).
 
     validation/fb_dpmfoam_compare.py [--ours RUN] [--dpmfoam RUN] [--coat-start T] [--out DIR] [--spread RUN2[,RUN3...]]
                                      [--dpmfoam-spread RUN2[,RUN3...]]
@@ -29,6 +30,7 @@ The runs themselves (full mode; each made when missing, DPMFoam resumable in pie
 import argparse
 import datetime
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -75,15 +77,26 @@ def spread_tolerances(metrics_files):
     return largest
 
 
-def tail_report(out, runs):
+def efolding(boundaries, t0, t1):
+    """(t1 - t0) / ln(n(t0) / n(t1)) of the never-coated share n at window boundaries {t: n};
+    None when either time is not a boundary or the share did not fall."""
+    n0, n1 = (next((n for t, n in boundaries.items() if abs(t - u) < 1e-6), None) for u in (t0, t1))
+    if n0 is None or n1 is None or not (n0 > n1 > 0):
+        return None
+    return (t1 - t0) / math.log(n0 / n1)
+
+
+def tail_report(out, runs, coat):
     """The never-coated tail of every run: tail.csv (each run's first entries into the zone and
-    where the bubbles rise, per window; post.py --first-entries) and tail.png (the never-coated
-    share against time, and the first entries per window)."""
+    where the bubbles rise, per window; post.py --first-entries), tail_summary.csv (per run: the
+    share never coated at the end, where those particles are, the largest still share of a window,
+    the tail's e-folding time over 0.5-1.0 s and from 1.0 s of coating to the end) and tail.png
+    (the never-coated share against time, and the first entries per window)."""
     import numpy as np
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    rows, fig = [], plt.figure(figsize=(10, 4))
+    rows, summary, fig = [], [], plt.figure(figsize=(10, 4))
     ax1, ax2 = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
     for name, run in runs:
         label = "%s (%s)" % (name, os.path.basename(run))
@@ -93,10 +106,21 @@ def tail_report(out, runs):
         with open(os.path.join(out, name + ".first_entries.csv")) as f:
             lines = [line for line in f.read().split("\n") if line]
         rows += ["%s,%s,%s" % (name, run, line) for line in lines[1:]]
+        boundaries = {}
         if len(lines) > 1:
             fe = np.genfromtxt(lines, delimiter=",", names=True, ndmin=1)
             ax2.step(np.append(fe["t_start"], fe["t_end"][-1]), np.append(fe["first_entries"], fe["first_entries"][-1]),
                      where="post", linestyle=style, label=label)
+            boundaries = dict(zip(np.append(fe["t_start"], fe["t_end"][-1]),
+                                  np.append(fe["never_coated_start"], fe["never_coated_end"][-1])))
+        with open(os.path.join(out, name + ".summary.json")) as f:
+            info = json.load(f)
+        end = max(boundaries) if boundaries else None
+        fmt = lambda v: "" if v is None else "%.6g" % v
+        summary.append(",".join([name, run] + [fmt(v) for v in (
+            info["never_coated_end"], info.get("never_coated_outer_share"), info.get("outer_share"),
+            info.get("still_share_max"), efolding(boundaries, coat + 0.5, coat + 1.0),
+            efolding(boundaries, coat + 1.0, end) if end is not None else None)]))
     ax1.set_xlabel("t (s, gas clock)")
     ax1.set_ylabel("never coated (share of the bed)")
     ax1.grid(True, which="both", alpha=0.3)
@@ -108,9 +132,15 @@ def tail_report(out, runs):
     fig.savefig(os.path.join(out, "tail.png"), dpi=110)
     plt.close(fig)
     with open(os.path.join(out, "tail.csv.tmp"), "w") as f:
-        f.write("name,run,t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right\n")
+        f.write("name,run,t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right,"
+                "never_coated_start,never_coated_end,still_share\n")
         f.write("".join(r + "\n" for r in rows))
     os.replace(os.path.join(out, "tail.csv.tmp"), os.path.join(out, "tail.csv"))
+    with open(os.path.join(out, "tail_summary.csv.tmp"), "w") as f:
+        f.write("name,run,never_coated_end,never_coated_outer_share,outer_share,still_share_max,"
+                "efolding_0.5_1.0,efolding_1.0_end\n")
+        f.write("".join(r + "\n" for r in summary))
+    os.replace(os.path.join(out, "tail_summary.csv.tmp"), os.path.join(out, "tail_summary.csv"))
 
 
 def main():
@@ -172,7 +202,7 @@ def main():
               "--window", "0.002" if a.quick else "0.25"],
               env=env(), stdout=subprocess.DEVNULL) != 0:
             sys.exit("fb_dpmfoam_compare.py: post.py failed on %s" % run)
-    tail_report(a.out, [(name, os.path.relpath(run, ROOT)) for run, name, _ in runs_to_post])
+    tail_report(a.out, [(name, os.path.relpath(run, ROOT)) for run, name, _ in runs_to_post], coat)
     if a.quick:  # every run has its windows, and a spread run that is the run itself has the same ones
         def windows(name):
             with open(os.path.join(a.out, name + ".first_entries.csv")) as f:

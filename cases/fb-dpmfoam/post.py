@@ -22,7 +22,11 @@ drop, bed height = 99th percentile of the centre heights at every sample) and RU
 --first-entries FILE also writes, for each --window (0.25 s) from the spray start, how the bed
 feeds the spray zone: the particles that enter it for the first time (the fall of the never-coated
 share, times N), the samples in the zone, and where the bubbles rise: the mean x of the particles
-moving up faster than 0.3 m/s below 10 mm above the settled bed surface, and their share at x > 0.
+moving up faster than 0.3 m/s below 10 mm above the settled bed surface, and their share at x > 0;
+the share never coated at each window's start and end, and the share that moved less than 5 mm in
+x and in z over it; and into summary.json, the share of the never-coated particles (and of all)
+whose median |x| over the second half of the coating time is beyond W/3 (the outer 20 mm of the
+0.12 m box), and the largest of the windows' still shares.
 It shows why the never-coated share, a first-passage statistic, differs more between two runs of a
 chaotic bed than C_m's mean does (validation/results/fb-dpmfoam/REPORT.md).
 """
@@ -38,6 +42,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from rfbcoating import circulation, coating, results
+from rfbcoating import params as paper_params
 
 DEM_STEP = 1.5e-5
 
@@ -144,11 +149,13 @@ def coating_mass(times, frames, cone, coat_start):
     return np.cumsum(counted * (dt / DEM_STEP)[:, None], axis=0), inside
 
 
-def first_entry_windows(times, frames, cms, inside, bed, coat_start, window, rise_speed=0.3, rise_above=0.01):
+def first_entry_windows(times, frames, cms, inside, bed, coat_start, window, rise_speed=0.3, rise_above=0.01,
+                        still_span=0.005):
     """Rows (window start, window end, first entries, zone samples, rising particle-samples, their
-    mean x in m, their share at x > 0): the windows of length `window` from coat_start to the last
-    sample (a last window shorter by more than 2 % is dropped: a run that ends 2.5 ms before a whole
-    window keeps it)."""
+    mean x in m, their share at x > 0, the share never coated at the window's start and at its end,
+    the share of the particles that moved less than still_span in x and in z over the window): the
+    windows of length `window` from coat_start to the last sample (a last window shorter by more
+    than 2 % is dropped: a run that ends 2.5 ms before a whole window keeps it)."""
     coated = cms > 0
     ever = coated[-1]
     first = np.where(ever, times[np.argmax(coated, axis=0)], np.inf)
@@ -160,9 +167,13 @@ def first_entry_windows(times, frames, cms, inside, bed, coat_start, window, ris
         x, z = frames[1:][wv][..., 0], frames[1:][wv][..., 2]
         rising = (vz[wv] > rise_speed) & (z < bed + rise_above)
         xr = x[rising]
+        fx, fz = frames[w][..., 0], frames[w][..., 2]
+        span = np.maximum(np.nanmax(fx, axis=0) - np.nanmin(fx, axis=0), np.nanmax(fz, axis=0) - np.nanmin(fz, axis=0))
         rows.append((a, a + window, int(np.count_nonzero((first > a + 1e-9) & (first <= a + window + 1e-9))),
                      int(np.count_nonzero(inside[w])), int(xr.size),
-                     float(np.mean(xr)) if xr.size else float("nan"), float(np.mean(xr > 0)) if xr.size else float("nan")))
+                     float(np.mean(xr)) if xr.size else float("nan"), float(np.mean(xr > 0)) if xr.size else float("nan"),
+                     float(np.mean(first > a + 1e-9)), float(np.mean(first > a + window + 1e-9)),
+                     float(np.mean(span < still_span))))
         a += window
     return rows
 
@@ -256,10 +267,21 @@ def main(argv=None):
         rows = first_entry_windows(times, frames, cms, inside, bed, coat_start, a.window)
         tmp = a.first_entries + ".tmp"
         with open(tmp, "w") as f:
-            f.write("t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right\n")
+            f.write("t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right,"
+                    "never_coated_start,never_coated_end,still_share\n")
             for r in rows:
-                f.write("%.6g,%.6g,%d,%d,%d,%.6g,%.6g\n" % r)
+                f.write("%.6g,%.6g,%d,%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g\n" % r)
         os.replace(tmp, a.first_entries)  # never left half written
+        # where the never-coated particles are: their median |x| over the second half of the
+        # coating time, beyond a third of the box's half-width from the wall (|x| > W/3)
+        late = times >= coat_start + 0.5 * (times[-1] - coat_start)
+        never = cms[-1] == 0
+        outer = np.nanmedian(np.abs(frames[late][..., 0]), axis=0) > 2.0 * paper_params.read()["R"] / 3.0
+        extra = {"never_coated_outer_share": float(np.mean(outer[never])) if never.any() else None,
+                 "outer_share": float(np.mean(outer)),
+                 "still_share_max": max((r[9] for r in rows), default=None)}
+    else:
+        extra = {}
     iv = np.array([r[1] for r in circ])
     final = cms[-1]
     half = pt >= pt[-1] / 2
@@ -270,7 +292,7 @@ def main(argv=None):
                "circulation_median_s": float(np.median(iv)) if len(iv) else None, "circulation_count": int(len(iv)),
                "dp_mean_second_half_Pa": float(np.mean(dp[half])), "dp_std_second_half_Pa": float(np.std(dp[half])),
                "bed_height_p99_mean_m": float(np.mean([v for t, v in bed_h if t >= times[-1] / 2])),
-               "lost_particles": int(np.count_nonzero(np.isnan(frames[-1, :, 0])))}
+               "lost_particles": int(np.count_nonzero(np.isnan(frames[-1, :, 0]))), **extra}
     if a.liggghts and a.check:
         # the fix counts from its own spray start (coat_start of the run); compare on the same
         ex = cm_exact[-1]

@@ -6,7 +6,8 @@ half-angle 45 deg: inside where |x| <= 0.1 - z), the settled bed's surface at 0.
   x = -0.08 m (outside the cone) through z = 0.04 m (below the bed surface + 10 mm) at 0.1 s, then is above it.
 Windows of 0.5 s from the spray start 0: (0, 0.5] has A's first entry, A's 3 zone samples and D's
 one rising sample at x = -0.08; (0.5, 1.0] has B's first entry, 5 + 4 zone samples, no rising one.
-A --window of 0 is refused with its message before any run is read."""
+The shares never coated at each window's start and end and the share that stays within 5 mm are
+checked too. A --window of 0 is refused with its message before any run is read."""
 import importlib.util
 import math
 import os
@@ -34,12 +35,16 @@ class FirstEntryWindows(unittest.TestCase):
         cms, inside = post.coating_mass(times, frames, cone, 0.0)
         rows = post.first_entry_windows(times, frames, cms, inside, 0.05, 0.0, 0.5)
         self.assertEqual(len(rows), 2)
-        (a0, a1, new, zone, rising, mean_x, right), second = rows
+        (a0, a1, new, zone, rising, mean_x, right, never_start, never_end, still), second = rows
         self.assertEqual((a0, a1, new, zone, rising), (0.0, 0.5, 1, 3, 1))
         self.assertAlmostEqual(mean_x, -0.08, places=15)
         self.assertEqual(right, 0.0)
+        # never coated: all four at 0, B, C, D at 0.5 s, C, D at 1.0 s; still (< 5 mm): B and C in
+        # the first window (A and D move), A, C and D in the second (B moves in)
+        self.assertEqual((never_start, never_end, still), (1.0, 0.75, 0.5))
         self.assertEqual(second[:5], (0.5, 1.0, 1, 9, 0))
         self.assertTrue(math.isnan(second[5]) and math.isnan(second[6]))
+        self.assertEqual(second[7:], (0.75, 0.5, 0.75))
 
     def test_short_last_window_is_dropped(self):
         times = np.round(np.arange(0.0, 0.9001, 0.1), 10)  # ends 0.1 s short of the second window
