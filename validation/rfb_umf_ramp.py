@@ -19,10 +19,16 @@ Without --check a study: it asserts nothing (exit 0 whatever it measures; non-ze
 run fails or the ramp cannot be read); --check asserts u_mf(ramp) and the plateau.
 
   validation/rfb_umf_ramp.py [--G 10] [--multiple 1.5] [--ramp 1.0] [--run-dir DIR] [--reuse]
-                             [--np N] [--filter-wall lab|lab-mesh|frame]
+                             [--seeds 3] [--np N] [--filter-wall lab|lab-mesh|frame] [--restart FILE]
 
-A ramp is one run of a chaotic bed: two rank counts (--np) differ in the last bits and so in
-their u_mf, by 2.1 % at 40 G (docs/design.md#u_mf).
+A ramp is one run of a chaotic bed, and the beds spun up from other initial velocities pack
+differently: one ramp gives u_mf to about 4 % (10 G, three beds, docs/design.md#u_mf). So u_mf(ramp)
+is the mean over --seeds beds (default 3): seed 1 the drivers' default bed at --G, seed k a bed
+spun up from initial velocities of seed k (cases/rfb-dem/Allrun --seed k, made when missing), each
+ramped into RUN/seed<k>/ (a complete ramp with the same options is reused, so an interrupted
+measurement continues); RUN/umf_ramp.{json,txt,png} hold the mean, the seeds' values, their sample
+standard deviation and the standard error of the mean. --seeds 1 ramps the one bed (the default,
+or --restart's) into RUN itself.
 """
 import argparse
 import json
@@ -37,9 +43,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import params as paper_params  # noqa: E402
 from rfbcoating.bed import analyse_bed  # noqa: E402
-from rfbcoating.runs import read_coupled_case  # noqa: E402
+from rfbcoating.runs import read_coupled_case, spun_up_bed  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+SEEDS = 3  # beds a u_mf(ramp) is the mean over (cases/common/run_rfb_coupled.sh --umf-seeds)
 
 RHO_F, MU = 1.205, 1.8e-5  # air (paper Table 2), as in cases/common/rfb_cfd/constant/transportProperties
 
@@ -62,6 +69,9 @@ def main():
                    help="the bag filter's wall for the particles (the driver's option; default lab)")
     p.add_argument("--np", type=int, default=1, help="MPI ranks of the run (another rank count: last-bit differences, "
                    "so two rank counts show the ramp's chaotic spread)")
+    p.add_argument("--seeds", type=int, default=SEEDS, help="beds to ramp, seeds 1..N; u_mf(ramp) is their mean")
+    p.add_argument("--restart", help="with --seeds 1: the spun-up bed to ramp (the driver's --restart; default "
+                   "the driver's bed at --G)")
     p.add_argument("--smooth", type=float, default=0.02, help="moving-average window of the pressure drop, s")
     p.add_argument("--run-dir", default=os.path.join(ROOT, "validation", "run", "rfb_umf_ramp"))
     p.add_argument("--reuse", action="store_true", help="analyse an existing run in --run-dir")
@@ -72,17 +82,129 @@ def main():
     a = p.parse_args()
     if a.ramp <= 0 or a.multiple <= 0:
         sys.exit("rfb_umf_ramp.py: --ramp and --multiple must be > 0")
+    if a.seeds < 1:
+        sys.exit(f"rfb_umf_ramp.py: --seeds must be >= 1, got {a.seeds}")
+    if a.restart and a.seeds != 1:
+        sys.exit("rfb_umf_ramp.py: --restart names one bed: give --seeds 1 with it")
     run = os.path.abspath(a.run_dir)
-    if not a.reuse:
+    if a.seeds == 1:
+        result = ramp(run, a, os.path.abspath(a.restart) if a.restart else None, False)
+        check(a, result["umf_ramp"], result["umf_annulus"], result["plateau_over_weight"])
+        return
+    # A measurement whose mean is missing was interrupted: its complete ramps are kept. Once the mean
+    # is written, measuring again ramps every bed again.
+    interrupted = not os.path.exists(os.path.join(run, "umf_ramp.json"))
+    results = []
+    for seed in range(1, a.seeds + 1):
+        print(f"rfb_umf_ramp.py: bed of seed {seed} of {a.seeds}", flush=True)
+        results.append(ramp(os.path.join(run, f"seed{seed}"), a, None if seed == 1 else spun_up_bed(seed, a.G),
+                            interrupted))
+    combine(run, a, results)
+
+
+def ramp(run, a, restart, keep_complete):
+    """One ramp of the bed `restart` (None: the driver's default bed) into `run`, analysed; with
+    keep_complete a complete ramp there with the same options is analysed again instead of run again."""
+    if not a.reuse and not (keep_complete and same_ramp(run, a, restart)):
         # --umf wenyu: the ramp's end is scaled by Wen & Yu's u_mf (the default, ramp, is what this measures)
         command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", "%g" % a.G, "--umf", "wenyu",
                    "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
                    "--voidage", a.voidage, "--voidage-smoothing", repr(a.voidage_smoothing), "--swirl", a.swirl, "--model", a.model, "--fluid-velocity", a.fluid_velocity, "--steps", str(a.steps),
-                   "--filter-wall", a.filter_wall, "--np", str(a.np), "--run-dir", run] + (["--inviscid"] if a.inviscid else [])
+                   "--filter-wall", a.filter_wall, "--np", str(a.np), "--run-dir", run] + (["--inviscid"] if a.inviscid else []) + \
+            (["--restart", restart] if restart else [])
         print("rfb_umf_ramp.py: " + " ".join(command), flush=True)
         if subprocess.run(command).returncode != 0:
             sys.exit("rfb_umf_ramp.py: the coupled run failed")
-    analyse(run, a)
+    return analyse(run, a, restart)
+
+
+def ramp_options(a, restart):
+    """What a ramp's result depends on, recorded in its umf_ramp.json (reuse only when all match)."""
+    return {"G": a.G, "multiple": a.multiple, "ramp_s": a.ramp, "filter": a.filter, "voidage_method": a.voidage,
+            "voidage_smoothing": a.voidage_smoothing, "swirl": a.swirl, "model": a.model,
+            "fluid_velocity": a.fluid_velocity, "viscous": not a.inviscid, "steps": a.steps,
+            "filter_wall": a.filter_wall, "np": a.np, "restart": restart}
+
+
+def same_ramp(run, a, restart):
+    try:
+        done = json.load(open(os.path.join(run, "umf_ramp.json")))
+    except (OSError, ValueError):
+        return False
+    return all(done.get(k) == v for k, v in ramp_options(a, restart).items())
+
+
+def check(a, umf, annulus, plateau_over_weight):
+    """--check: u_mf(ramp) within --tolerance of the packed annulus' u_mf, the plateau within 15 % of
+    the bed's weight; exits 1 with the failures."""
+    if not a.check:
+        return
+    failures = []
+    if not abs(umf / annulus - 1) <= a.tolerance:
+        failures.append(f"u_mf(ramp) {umf:.4f} m/s is {100 * (umf / annulus - 1):+.1f} % off the packed "
+                        f"annulus' {annulus:.4f} m/s (tolerance {100 * a.tolerance:g} %)")
+    if not abs(plateau_over_weight - 1) <= 0.15:
+        failures.append(f"plateau {plateau_over_weight:.3f} x the weight is not within 15 % of it")
+    if failures:
+        sys.exit("\n".join(failures))
+    print("check passed")
+
+
+def combine(run, a, results):
+    """RUN/umf_ramp.{json,txt,png}: the mean over the seeds' ramps, their spread and standard error."""
+    n = len(results)
+    values = [r["umf_ramp"] for r in results]
+    mean = sum(values) / n
+    std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    sem = std / math.sqrt(n)
+
+    def average(key):
+        return sum(r[key] for r in results) / n
+
+    result = {k: v for k, v in results[0].items() if k not in ("curve", "restart")}
+    result.update({"umf_ramp": mean, "umf_ramp_seeds": values, "umf_ramp_std": std, "umf_ramp_sem": sem,
+                   "seeds": n, "umf_annulus": average("umf_annulus"), "umf_surface": average("umf_surface"),
+                   "packed_branch_over_ergun": average("packed_branch_over_ergun"),
+                   "plateau_pa": average("plateau_pa"), "weight_pa": average("weight_pa"),
+                   "plateau_over_weight": average("plateau_over_weight"),
+                   "bed_inner_radius": average("bed_inner_radius"), "bed_voidage": average("bed_voidage")})
+    lines = [f"u_mf(ramp) at {a.G:g} G = {mean:.4f} m/s, the mean over the beds of seeds 1-{n}; sample standard "
+             f"deviation {std:.4f} m/s ({100 * std / mean:.1f} %), standard error of the mean {sem:.4f} m/s "
+             f"({100 * sem / mean:.1f} %)"]
+    for seed, r in enumerate(results, 1):
+        lines.append(f"  seed {seed}: u_mf(ramp) {r['umf_ramp']:.4f} m/s, packed branch {r['packed_branch_over_ergun']:.3f} x Ergun, "
+                     f"plateau {r['plateau_over_weight']:.3f} x weight, bed r_i {r['bed_inner_radius']:.5f} m, voidage "
+                     f"{r['bed_voidage']:.3f} (seed{seed}/umf_ramp.txt)")
+    lines.append(f"packed annulus (Ergun meets the weight, mean over the beds) {result['umf_annulus']:.4f} m/s; "
+                 f"Wen & Yu at omega^2 R {result['umf_wenyu']:.4f} m/s")
+    text = "\n".join(lines)
+    print(text)
+    os.makedirs(run, exist_ok=True)
+    with open(os.path.join(run, "umf_ramp.txt.tmp"), "w") as f:
+        f.write(text + "\n")
+    os.replace(os.path.join(run, "umf_ramp.txt.tmp"), os.path.join(run, "umf_ramp.txt"))
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for seed, r in enumerate(results, 1):
+        u, bed_dp = r["curve"]
+        ax.plot(u, bed_dp, lw=0.9, color=f"C{seed - 1}", label=f"seed {seed}: u_mf {r['umf_ramp']:.2f} m/s")
+        ax.axvline(r["umf_ramp"], color=f"C{seed - 1}", lw=0.7, ls=":")
+    ax.axvline(mean, color="k", ls="-.", label=f"mean u_mf(ramp) {mean:.2f} +- {sem:.2f} m/s (standard error)")
+    ax.axhline(result["weight_pa"], color="k", ls="--", lw=0.8, label=f"fully fluidized {result['weight_pa']:.0f} Pa")
+    ax.set_ylim(0, 2.5 * result["weight_pa"])
+    ax.set_xlabel("u0 at the distributor (m/s)")
+    ax.set_ylabel("bed pressure drop (Pa)")
+    ax.set_title(f"RFB {a.G:g} G, reduced slice: pressure-drop ramps of {n} beds")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "umf_ramp.png.tmp.png"), dpi=120)
+    os.replace(os.path.join(run, "umf_ramp.png.tmp.png"), os.path.join(run, "umf_ramp.png"))
+    # the drivers read umf_ramp.json: written last, whole, then renamed
+    with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(run, "umf_ramp.json.tmp"), os.path.join(run, "umf_ramp.json"))
+    print(f"wrote {run}/umf_ramp.json, .txt and .png")
+    check(a, mean, result["umf_annulus"], result["plateau_over_weight"])
 
 
 def first_dump(run):
@@ -93,7 +215,7 @@ def first_dump(run):
     return os.path.join(folder, min(dumps, key=lambda f: int(f.split("_")[1].split(".")[0])))
 
 
-def analyse(run, a):
+def analyse(run, a, restart=None):
     v = paper_params.read()
     R, d, rho_p = v["R"], v["d"], v["rho"]
     case = read_coupled_case(run)
@@ -145,11 +267,11 @@ def analyse(run, a):
     print(text)
     open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
     # machine-readable, for the case drivers' --umf ramp (written whole, then renamed)
-    result = {"G": a.G, "voidage_method": a.voidage, "voidage_smoothing": a.voidage_smoothing, "swirl": a.swirl, "model": a.model, "fluid_velocity": a.fluid_velocity,
-              "viscous": not a.inviscid, "steps": a.steps, "filter": r_f, "umf_ramp": reached, "umf_wenyu": umf_wy,
-              "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
-              "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,
-              "bed_inner_radius": r_i, "bed_voidage": eps, "ramp_s": a.ramp, "ramp_end_u0": u_end}
+    result = ramp_options(a, restart)
+    result.update({"umf_ramp": reached, "umf_wenyu": umf_wy,
+                   "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
+                   "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,
+                   "bed_inner_radius": r_i, "bed_voidage": eps, "ramp_end_u0": u_end})
     with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
         json.dump(result, f, indent=1)
     os.replace(os.path.join(run, "umf_ramp.json.tmp"), os.path.join(run, "umf_ramp.json"))
@@ -171,16 +293,7 @@ def analyse(run, a):
     fig.tight_layout()
     fig.savefig(os.path.join(run, "umf_ramp.png"), dpi=120)
     print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
-    if a.check:
-        failures = []
-        if not abs(reached / u_packed - 1) <= a.tolerance:
-            failures.append(f"u_mf(ramp) {reached:.4f} m/s is {100 * (reached / u_packed - 1):+.1f} % off the packed "
-                            f"annulus' {u_packed:.4f} m/s (tolerance {100 * a.tolerance:g} %)")
-        if not abs(plateau / weight - 1) <= 0.15:
-            failures.append(f"plateau {plateau:.1f} Pa is not within 15 % of the weight {weight:.1f} Pa")
-        if failures:
-            sys.exit("\n".join(failures))
-        print("check passed")
+    return dict(result, curve=(u, bed_dp))
 
 
 def moving_average(values, window):

@@ -18,10 +18,13 @@ Usage: Allrun [options]
                      ramp (default): the model's own, measured as an experimenter does from a
                        simulated pressure ramp on the reduced slice (validation/rfb_umf_ramp.py:
                        packed-bed line meeting the plateau), per G, voidage method, filter (and its wall), swirl,
-                       gas model and coupling interval; cached in cases/rfb-reduced/run/umf-ramp/
-                       and made when missing (about 2 min, plus the spin-up of a bed at that G);
+                       gas model and coupling interval, the mean over the ramps of --umf-seeds beds;
+                       cached in cases/rfb-reduced/run/umf-ramp/ and made when missing (about 1-1.5 min
+                       per bed, plus the spin-up of each bed at that G, about 1.5 min);
                      annulus: the fast estimate, Ergun over the packed annulus with U = u0 R / r;
                      wenyu: Wen & Yu at omega^2 R (blows the paper's bed onto the filter at 1.8 of it);
+  --umf-seeds N      --umf ramp: the beds whose ramps u_mf is the mean of, seeds 1..N of the spin-up's
+                     initial velocities (default 3: one ramp measures u_mf to about 4 %)
                      build/bin/rfb-umf prints the formula values
   --end T            simulated time in s (default: reduced 1.0, full 0.5)
   --coat-start T     the spray opens T s into the run, once the bed is fluidized (default: the
@@ -92,7 +95,7 @@ $PRESETS_USAGE
 USAGE
 }
 
-sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab vesselWall=primitive labWalls=move heldForce=axial trackSeed=1 umf=ramp coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
+sprayZone=lab coating=residence drag=ErgunWenYu radialCells=12 tangentialCells=30 grading=0.5 smoothing=0 resume=0 swirl=slip filterWall=lab vesselWall=primitive labWalls=move heldForce=axial trackSeed=1 umf=ramp umfSeeds=3 coatStart="" coneHeight="" halfAngle=30 ramp=0.1 frame=rotating filter=0.02 variant="" caseDir="" G=10 multiple=1.8 end="" np=1 model=A viscous=true voidage=centre fluidVelocity=cell steps=10 restart="" runDir=""
 preset_defaults "$@"
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -101,6 +104,7 @@ while [[ $# -gt 0 ]]; do
         --G) need "$@"; G="$2"; shift 2 ;;
         --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
         --umf) need "$@"; umf="$2"; shift 2 ;;
+        --umf-seeds) need "$@"; umfSeeds="$2"; shift 2 ;;
         --coat-start) need "$@"; coatStart="$2"; shift 2 ;;
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
@@ -140,7 +144,7 @@ done
 [[ -n "$caseDir" ]] || die "--case is required"
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
 G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
-integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; number --voidage-smoothing "$smoothing"
+integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; integer --umf-seeds "$umfSeeds"; number --voidage-smoothing "$smoothing"
 dem_numerics_finish
 integer --radial-cells "$radialCells"; integer --tangential-cells "$tangentialCells"; positive --grading "$grading"
 (( tangentialCells % 3 == 0 )) || die "--tangential-cells must be a multiple of 3 (three 120-degree blocks), got '$tangentialCells'"
@@ -239,12 +243,11 @@ umfArgs=(--umf annulus)
 case "$umf" in
     wenyu) umfArgs=(--umf wenyu) ;;
     ramp)
-        # v2: measured with the harmonic face conductance of the pressure equation (2026-12-20: the
-        # packed branch went from 0.92 to 0.98 of Ergun); an earlier entry is measured again. v3 for
-        # the divided voidage: its parts at the slice's periodic faces kept (2026-12-22; 6 % of the
-        # solid was lost before, docs/verification-coupling.md)
-        umfVersion=v2; [[ "$voidage" == divided ]] && umfVersion=v3
-        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/$umfVersion-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps"
+        # v4: the mean over the ramps of --umf-seeds beds, with the bag filter's wall of the default
+        # since 2026-12-24 (fix wall/gran/turning); an earlier entry (v2, v3: one ramp of the default
+        # bed, made before with the turned mesh) is measured again (docs/design.md#u_mf)
+        umfVersion=v4
+        umfCache="$ROOT/cases/rfb-reduced/run/umf-ramp/$umfVersion-G$G-$voidage-filter$filter-swirl$swirl-model$model-viscous$viscous-steps$steps-seeds$umfSeeds"
         [[ "$fluidVelocity" == cell ]] || umfCache+="-fluid$fluidVelocity"
         [[ "$filterWall" == lab ]] || umfCache+="-filterwall$filterWall"  # the ramp's run has the run's filter
         awk -v l="$smoothing" 'BEGIN { exit !(l > 0) }' && umfCache+="-smooth$smoothing"
@@ -253,15 +256,15 @@ case "$umf" in
         exec 9> "$umfCache.lock"
         flock 9 || die "cannot lock $umfCache.lock"
         if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
-            echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G)"
-            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --filter-wall "$filterWall" --swirl "$swirl" \
+            echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G, the ramps of $umfSeeds beds)"
+            "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --seeds "$umfSeeds" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --filter-wall "$filterWall" --swirl "$swirl" \
                 --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"
         fi
         exec 9>&-
         umfValue=$("$PYTHON" -c "import json, math, sys; v = json.load(open(sys.argv[1]))['umf_ramp']; sys.exit(1) if not math.isfinite(v) else print(repr(v))" "$umfCache/umf_ramp.json") ||
             die "$umfCache/umf_ramp.json holds no finite umf_ramp: see $umfCache/umf_ramp.png (or use --umf annulus)"
-        echo "Allrun: u_mf measured by the pressure ramp: $umfValue m/s ($umfCache/umf_ramp.json)"
+        echo "Allrun: u_mf measured by the pressure ramp: $umfValue m/s, the mean over $umfSeeds beds ($umfCache/umf_ramp.json)"
         umfArgs+=(--umf-value "$umfValue") ;;
 esac
 umfReport=$("$BIN/rfb-umf" --G "$G" --multiple "$multiple" "${umfArgs[@]}" --filter "$filter") || die "rfb-umf failed"

@@ -12,7 +12,7 @@ REPOSITORY = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__fil
 # What the coupled cases compute, bumped when a change of the solver or the cases changes it: the
 # validation scripts that reuse complete runs (validation/paper/, work_precision.py, cv_prediction.py)
 # stamp their runs with it and make an older run again, and their results record it.
-RUN_VERSION = "issue7-4"  # 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
+RUN_VERSION = "issue7-5"  # 5: u_mf(ramp) the mean over the ramps of 3 beds, the bag filter as fix wall/gran/turning (2026-12-24); 4: harmonic face conductance of the pressure equation, the gas force held in the axial basis (2026-12-20)
 # What changed for the divided voidage only (the centre method puts each whole particle in the cell
 # of its centre, which the solver remaps into the box: its runs are unchanged):
 # 2: its parts across a periodic face wrap to the other side; before, they fell outside the mesh
@@ -97,20 +97,35 @@ def git_commit():
         return "unknown"
 
 
-def spun_up_bed(seed=1):
-    """The reduced slice's bed spun up at 10 G in the rotating frame (the one cases/rfb-reduced starts
-    from; another seed of its initial velocities for seed > 1), made by cases/rfb-dem when missing.
-    Returns its restart file; exits with a message when the spin-up fails."""
+def reduced_bed_folder(G=10, seed=1, quick=False):
+    """cases/rfb-dem/run/reduced-rotating[-G<G>][-seed<k>[-quick]]: the spun-up reduced beds in the
+    rotating frame (seed 1 at G: the coupled drivers' default bed; seed k > 1: a bed spun up from
+    initial velocities of seed k, quick: for 0.5 s instead of 2 s)."""
+    name = "reduced-rotating" + ("" if G == 10 else "-G%g" % G)
+    if seed != 1:
+        name += f"-seed{seed}" + ("-quick" if quick else "")
+    return os.path.join(REPOSITORY, "cases", "rfb-dem", "run", name)
+
+
+def spun_up_bed(seed=1, G=10):
+    """The reduced slice's bed spun up at G in the rotating frame for the default 2 s (the one
+    cases/rfb-reduced starts from at G; another seed of its initial velocities for seed > 1), made
+    by cases/rfb-dem when missing, under the lock beside its folder that the drivers and
+    validation/paper take too. Returns its restart file; exits with a message when the spin-up fails."""
+    import fcntl
     import subprocess
-    folder = os.path.join(REPOSITORY, "cases", "rfb-dem", "run", "reduced-rotating" + (f"-seed{seed}" if seed != 1 else ""))
+    folder = reduced_bed_folder(G, seed)
     restart = os.path.join(folder, "bed_spunup.restart")
-    if not os.path.exists(restart):
-        print(f"no spun-up bed at {restart}: running cases/rfb-dem (spin-up only, 10 G, seed {seed})", flush=True)
-        command = [os.path.join(REPOSITORY, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0", "--G", "10",
-                   "--run-dir", folder] + ([] if seed == 1 else ["--seed", str(seed)])
-        r = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-        if r.returncode != 0 or not os.path.exists(restart):
-            sys.exit(f"the spin-up of {folder} failed (exit {r.returncode}): see its log.liggghts")
+    os.makedirs(os.path.dirname(folder), exist_ok=True)
+    with open(folder + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not os.path.exists(restart):
+            print(f"no spun-up bed at {restart}: running cases/rfb-dem (spin-up only, {G:g} G, seed {seed})", flush=True)
+            command = [os.path.join(REPOSITORY, "cases", "rfb-dem", "Allrun"), "--frame", "rotating", "--coat", "0",
+                       "--G", "%g" % G, "--run-dir", folder] + ([] if seed == 1 else ["--seed", str(seed)])
+            r = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+            if r.returncode != 0 or not os.path.exists(restart):
+                sys.exit(f"the spin-up of {folder} failed (exit {r.returncode}): see its log.liggghts")
     return restart
 
 

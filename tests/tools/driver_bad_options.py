@@ -26,6 +26,7 @@ CASES = [
     (RFB, ["--vessel-wall", "smooth"], "--vessel-wall must be primitive or mesh, got 'smooth'"),
     (RFB, ["--vessel-wall", "mesh", "--frame", "lab"], "--vessel-wall mesh (the STL at rest in the frame) needs --frame rotating"),
     (RFB, ["--umf", "bogus"], "--umf must be ramp, annulus or wenyu, got 'bogus'"),
+    (RFB, ["--umf-seeds", "0"], "--umf-seeds expects a positive integer, got '0'"),
     (RFB, ["--coat-start", "-1"], "--coat-start expects a non-negative number, got '-1'"),
     (RFB, ["--cone-height", "0"], "--cone-height must be > 0, got '0'"),
     (RFB, ["--half-angle", "95"], "--half-angle must be in (0, 90), got '95'"),

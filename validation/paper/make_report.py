@@ -40,8 +40,8 @@ def stale(result):
 
 
 # what the current run version changed, for the warning above
-RUN_VERSION_CHANGE = ("the pressure equation's face conductance made harmonic and the gas force held in the "
-                      "particles' axial basis, 2026-12-20")
+RUN_VERSION_CHANGE = ("u_mf(ramp) the mean over the ramps of three beds, and the bag filter's wall a primitive "
+                      "cylinder whose surface turns (fix wall/gran/turning), 2026-12-24")
 
 
 def main():

@@ -130,12 +130,8 @@ def rfb(name, G, multiple, end, quick, full=False, extra=(), seed=1):
 
 
 def bed_folder(G, seed=1, quick=False):
-    """cases/rfb-dem/run/reduced-rotating[-G<G>][-seed<k>[-quick]]: the spun-up reduced beds (seed 1:
-    the driver's default bed, the same in quick mode)."""
-    name = "reduced-rotating" + ("" if G == 10 else "-G%g" % G)
-    if seed != 1:
-        name += f"-seed{seed}" + ("-quick" if quick else "")
-    return os.path.join(ROOT, "cases", "rfb-dem", "run", name)
+    """The spun-up reduced bed's folder (rfbcoating.runs.reduced_bed_folder)."""
+    return runs.reduced_bed_folder(G, seed, quick)
 
 
 def seed_bed(G, seed, quick):

@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""validation/rfb_umf_ramp.py's u_mf over several beds, on hand-made ramps: the mean, the sample
+standard deviation and the standard error it writes into umf_ramp.json (the drivers' --umf ramp
+reads `umf_ramp`), a complete ramp reused only when every option it was made with matches, and
+the bad --seeds/--restart combinations refused with the option's name."""
+import argparse
+import importlib.util
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "..", "validation", "rfb_umf_ramp.py")
+SPEC = importlib.util.spec_from_file_location("rfb_umf_ramp", SCRIPT)
+ramp = importlib.util.module_from_spec(SPEC)
+SPEC.loader.exec_module(ramp)
+
+
+def options(**changes):
+    a = argparse.Namespace(G=10.0, multiple=1.5, ramp=1.0, filter=0.02, voidage="centre", voidage_smoothing=0.0,
+                           swirl="slip", model="A", fluid_velocity="cell", inviscid=False, steps=10,
+                           filter_wall="lab", np=1, check=False, tolerance=0.05)
+    for k, v in changes.items():
+        setattr(a, k, v)
+    return a
+
+
+def one_ramp(a, umf, packed, restart=None):
+    r = ramp.ramp_options(a, restart)
+    r.update({"umf_ramp": umf, "umf_wenyu": 2.7775, "umf_annulus": packed, "umf_surface": 1.88,
+              "packed_branch_over_ergun": 1.0, "plateau_pa": 940.0, "weight_pa": 880.0,
+              "plateau_over_weight": 940.0 / 880.0, "bed_inner_radius": 0.0479, "bed_voidage": 0.40,
+              "ramp_end_u0": 4.17, "curve": ([0.0, 1.0, 2.0, 3.0], [0.0, 300.0, 700.0, 940.0])})
+    return r
+
+
+class Seeds(unittest.TestCase):
+    def test_mean_spread_and_standard_error_by_hand(self):
+        a = options()
+        results = [one_ramp(a, 2.2, 2.20), one_ramp(a, 2.4, 2.30), one_ramp(a, 2.3, 2.25)]
+        with tempfile.TemporaryDirectory() as run:
+            ramp.combine(run, a, results)
+            out = json.load(open(os.path.join(run, "umf_ramp.json")))
+            # mean 2.3; deviations -0.1, 0.1, 0: sample variance 0.02 / 2 = 0.01
+            self.assertAlmostEqual(out["umf_ramp"], 2.3, places=12)
+            self.assertAlmostEqual(out["umf_ramp_std"], 0.1, places=12)
+            self.assertAlmostEqual(out["umf_ramp_sem"], 0.1 / math.sqrt(3), places=12)
+            self.assertEqual(out["umf_ramp_seeds"], [2.2, 2.4, 2.3])
+            self.assertEqual(out["seeds"], 3)
+            self.assertAlmostEqual(out["umf_annulus"], 2.25, places=12)
+            self.assertNotIn("curve", out)
+            text = open(os.path.join(run, "umf_ramp.txt")).read()
+            self.assertIn("2.3000 m/s, the mean over the beds of seeds 1-3", text)
+            self.assertTrue(os.path.exists(os.path.join(run, "umf_ramp.png")))
+            self.assertEqual(sorted(f for f in os.listdir(run) if f.endswith(".tmp")), [])
+
+    def test_check_holds_the_mean_to_the_packed_annulus(self):
+        a = options(check=True, tolerance=0.05)
+        with tempfile.TemporaryDirectory() as run:
+            ramp.combine(run, a, [one_ramp(a, 2.2, 2.2), one_ramp(a, 2.3, 2.2)])  # mean 2.25: +2.3 %
+            with self.assertRaises(SystemExit) as stop:
+                ramp.combine(run, a, [one_ramp(a, 2.4, 2.2), one_ramp(a, 2.5, 2.2)])  # mean 2.45: +11 %
+            self.assertIn("+11.4 % off the packed annulus", str(stop.exception.code))
+
+    def test_a_complete_ramp_is_reused_only_with_the_same_options(self):
+        a = options()
+        with tempfile.TemporaryDirectory() as run:
+            self.assertFalse(ramp.same_ramp(run, a, None))  # nothing there
+            with open(os.path.join(run, "umf_ramp.json"), "w") as f:
+                json.dump({k: v for k, v in one_ramp(a, 2.3, 2.2, "/beds/seed2.restart").items() if k != "curve"}, f)
+            self.assertTrue(ramp.same_ramp(run, a, "/beds/seed2.restart"))
+            self.assertFalse(ramp.same_ramp(run, a, "/beds/seed3.restart"))  # another bed
+            self.assertFalse(ramp.same_ramp(run, options(filter_wall="lab-mesh"), "/beds/seed2.restart"))
+            self.assertFalse(ramp.same_ramp(run, options(G=20.0), "/beds/seed2.restart"))
+            self.assertFalse(ramp.same_ramp(run, options(np=2), "/beds/seed2.restart"))
+
+    def test_bad_seed_options_are_refused(self):
+        for args, message in ((["--seeds", "0"], "--seeds must be >= 1, got 0"),
+                              (["--seeds", "3", "--restart", "bed.restart"], "--restart names one bed: give --seeds 1")):
+            r = subprocess.run([sys.executable, SCRIPT] + args, capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1, args)
+            self.assertIn(message, r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
