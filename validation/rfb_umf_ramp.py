@@ -43,7 +43,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import params as paper_params  # noqa: E402
 from rfbcoating.bed import analyse_bed  # noqa: E402
-from rfbcoating.runs import read_coupled_case, spun_up_bed  # noqa: E402
+from rfbcoating.runs import RUN_VERSION, read_coupled_case, reduced_bed_folder, spun_up_bed  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 SEEDS = 3  # beds a u_mf(ramp) is the mean over (cases/common/run_rfb_coupled.sh --umf-seeds)
@@ -94,18 +94,38 @@ def main():
     # A measurement whose mean is missing was interrupted: its complete ramps are kept. Once the mean
     # is written, measuring again ramps every bed again.
     interrupted = not os.path.exists(os.path.join(run, "umf_ramp.json"))
+    if not interrupted and not a.reuse:
+        # a new measurement: the old mean goes now, so that a stopped one is not taken for it
+        os.remove(os.path.join(run, "umf_ramp.json"))
     results = []
     for seed in range(1, a.seeds + 1):
         print(f"rfb_umf_ramp.py: bed of seed {seed} of {a.seeds}", flush=True)
-        results.append(ramp(os.path.join(run, f"seed{seed}"), a, None if seed == 1 else spun_up_bed(seed, a.G),
+        results.append(ramp(os.path.join(run, f"seed{seed}"), a, None if seed == 1 else seed_bed(seed, a),
                             interrupted))
     combine(run, a, results)
+
+
+def seed_bed(seed, a):
+    """The restart of the bed of `seed` at --G: spun up when missing, except with --reuse (which
+    analyses what is there and starts no simulation)."""
+    if not a.reuse:
+        return spun_up_bed(seed, a.G)
+    restart = os.path.join(reduced_bed_folder(a.G, seed, False), "bed_spunup.restart")
+    if not os.path.exists(restart):
+        sys.exit(f"rfb_umf_ramp.py: --reuse: the bed of seed {seed} is missing ({restart}); run without --reuse")
+    return restart
 
 
 def ramp(run, a, restart, keep_complete):
     """One ramp of the bed `restart` (None: the driver's default bed) into `run`, analysed; with
     keep_complete a complete ramp there with the same options is analysed again instead of run again."""
+    if a.reuse and not os.path.exists(os.path.join(run, "postProcessing", "pressureDrop.dat")):
+        sys.exit(f"rfb_umf_ramp.py: --reuse: no ramp in {run}; run without --reuse")
     if not a.reuse and not (keep_complete and same_ramp(run, a, restart)):
+        # the ramp's result goes before the run writes over its data: a run that stops leaves no
+        # umf_ramp.json beside half of a ramp for a later call to take as complete
+        if os.path.exists(os.path.join(run, "umf_ramp.json")):
+            os.remove(os.path.join(run, "umf_ramp.json"))
         # --umf wenyu: the ramp's end is scaled by Wen & Yu's u_mf (the default, ramp, is what this measures)
         command = [os.path.join(ROOT, "cases", "rfb-reduced", "Allrun"), "--G", "%g" % a.G, "--umf", "wenyu",
                    "--umf-multiple", repr(a.multiple), "--coat-start", "0", "--ramp", repr(a.ramp), "--end", repr(a.ramp), "--filter", repr(a.filter),
@@ -123,7 +143,8 @@ def ramp_options(a, restart):
     return {"G": a.G, "multiple": a.multiple, "ramp_s": a.ramp, "filter": a.filter, "voidage_method": a.voidage,
             "voidage_smoothing": a.voidage_smoothing, "swirl": a.swirl, "model": a.model,
             "fluid_velocity": a.fluid_velocity, "viscous": not a.inviscid, "steps": a.steps,
-            "filter_wall": a.filter_wall, "np": a.np, "restart": restart}
+            "filter_wall": a.filter_wall, "np": a.np, "restart": restart,
+            "run_version": RUN_VERSION}  # a ramp of another solver version is made again
 
 
 def same_ramp(run, a, restart):
@@ -131,7 +152,8 @@ def same_ramp(run, a, restart):
         done = json.load(open(os.path.join(run, "umf_ramp.json")))
     except (OSError, ValueError):
         return False
-    return all(done.get(k) == v for k, v in ramp_options(a, restart).items())
+    return (isinstance(done.get("umf_ramp"), (int, float)) and math.isfinite(done["umf_ramp"])
+            and all(done.get(k) == v for k, v in ramp_options(a, restart).items()))
 
 
 def check(a, umf, annulus, plateau_over_weight):
@@ -154,6 +176,10 @@ def combine(run, a, results):
     """RUN/umf_ramp.{json,txt,png}: the mean over the seeds' ramps, their spread and standard error."""
     n = len(results)
     values = [r["umf_ramp"] for r in results]
+    for seed, v in enumerate(values, 1):
+        if not math.isfinite(v):  # a mean of it would be cached and stop every driver run after
+            sys.exit(f"rfb_umf_ramp.py: the ramp of the bed of seed {seed} gave no u_mf ({v}): see "
+                     f"{os.path.join(run, 'seed%d' % seed, 'umf_ramp.txt')}; no mean written")
     mean = sum(values) / n
     std = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
     sem = std / math.sqrt(n)

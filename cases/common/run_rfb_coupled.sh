@@ -23,9 +23,9 @@ Usage: Allrun [options]
                        per bed, plus the spin-up of each bed at that G, about 1.5 min);
                      annulus: the fast estimate, Ergun over the packed annulus with U = u0 R / r;
                      wenyu: Wen & Yu at omega^2 R (blows the paper's bed onto the filter at 1.8 of it);
+                     build/bin/rfb-umf prints the formula values
   --umf-seeds N      --umf ramp: the beds whose ramps u_mf is the mean of, seeds 1..N of the spin-up's
                      initial velocities (default 3: one ramp measures u_mf to about 4 %)
-                     build/bin/rfb-umf prints the formula values
   --end T            simulated time in s (default: reduced 1.0, full 0.5)
   --coat-start T     the spray opens T s into the run, once the bed is fluidized (default: the
                      ramp + 0.2 s, docs/design.md#spray-start)
@@ -104,7 +104,7 @@ while [[ $# -gt 0 ]]; do
         --G) need "$@"; G="$2"; shift 2 ;;
         --umf-multiple) need "$@"; multiple="$2"; shift 2 ;;
         --umf) need "$@"; umf="$2"; shift 2 ;;
-        --umf-seeds) need "$@"; umfSeeds="$2"; shift 2 ;;
+        --umf-seeds) need "$@"; umfSeeds="$2"; umfSeedsGiven=1; shift 2 ;;
         --coat-start) need "$@"; coatStart="$2"; shift 2 ;;
         --cone-height) need "$@"; coneHeight="$2"; shift 2 ;;
         --half-angle) need "$@"; halfAngle="$2"; shift 2 ;;
@@ -145,6 +145,7 @@ done
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
 G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
 integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; integer --umf-seeds "$umfSeeds"; number --voidage-smoothing "$smoothing"
+if [[ -n "${umfSeedsGiven:-}" && "$umf" != ramp ]]; then echo "Allrun: warning: --umf-seeds is for --umf ramp; with --umf $umf it is ignored" >&2; fi
 dem_numerics_finish
 integer --radial-cells "$radialCells"; integer --tangential-cells "$tangentialCells"; positive --grading "$grading"
 (( tangentialCells % 3 == 0 )) || die "--tangential-cells must be a multiple of 3 (three 120-degree blocks), got '$tangentialCells'"

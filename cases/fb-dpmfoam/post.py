@@ -285,7 +285,10 @@ def main(argv=None):
     iv = np.array([r[1] for r in circ])
     final = cms[-1]
     half = pt >= pt[-1] / 2
-    summary = {"run": run, "samples": int(len(times)), "sample_interval_s": sample, "t_end": float(times[-1]),
+    # a run inside the repository is named from its root: committed summaries hold no machine's folders
+    root = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+    named = os.path.relpath(run, root) if run.startswith(root + os.sep) else run
+    summary = {"run": named, "samples": int(len(times)), "sample_interval_s": sample, "t_end": float(times[-1]),
                "coating_start": coat_start, "cv_end": coating.cv(final), "never_coated_end": coating.never_coated(final),
                "mean_cm_end": coating.mean(final),
                "circulation_mean_s": float(iv.mean()) if len(iv) else None,

@@ -12,6 +12,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+from unittest import mock
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "..", "validation", "rfb_umf_ramp.py")
@@ -56,7 +57,7 @@ class Seeds(unittest.TestCase):
             text = open(os.path.join(run, "umf_ramp.txt")).read()
             self.assertIn("2.3000 m/s, the mean over the beds of seeds 1-3", text)
             self.assertTrue(os.path.exists(os.path.join(run, "umf_ramp.png")))
-            self.assertEqual(sorted(f for f in os.listdir(run) if f.endswith(".tmp")), [])
+            self.assertEqual(sorted(f for f in os.listdir(run) if ".tmp" in f), [])
 
     def test_check_holds_the_mean_to_the_packed_annulus(self):
         a = options(check=True, tolerance=0.05)
@@ -77,6 +78,68 @@ class Seeds(unittest.TestCase):
             self.assertFalse(ramp.same_ramp(run, options(filter_wall="lab-mesh"), "/beds/seed2.restart"))
             self.assertFalse(ramp.same_ramp(run, options(G=20.0), "/beds/seed2.restart"))
             self.assertFalse(ramp.same_ramp(run, options(np=2), "/beds/seed2.restart"))
+            # a ramp of another solver version, or one that gave no u_mf, is made again
+            for changes in ({"run_version": "issue7-0"}, {"umf_ramp": float("nan")}):
+                with open(os.path.join(run, "umf_ramp.json"), "w") as f:
+                    d = {k: v for k, v in one_ramp(a, 2.3, 2.2, "/beds/seed2.restart").items() if k != "curve"}
+                    d.update(changes)
+                    json.dump(d, f)
+                self.assertFalse(ramp.same_ramp(run, a, "/beds/seed2.restart"), changes)
+
+    def test_a_ramp_without_u_mf_writes_no_mean(self):
+        a = options()
+        with tempfile.TemporaryDirectory() as run:
+            with self.assertRaises(SystemExit) as stop:
+                ramp.combine(run, a, [one_ramp(a, 2.2, 2.2), one_ramp(a, float("nan"), 2.2)])
+            self.assertIn("the ramp of the bed of seed 2 gave no u_mf", str(stop.exception.code))
+            self.assertFalse(os.path.exists(os.path.join(run, "umf_ramp.json")))
+
+
+class Resume(unittest.TestCase):
+    """main()'s choice of which beds to ramp, with the coupled run, the analysis and the spin-ups
+    stubbed: a measurement whose mean is missing keeps its complete ramps; one whose mean is there
+    ramps every bed again; a ramp about to run leaves no result of an earlier ramp behind."""
+
+    def measure(self, run, complete):
+        """Run main() --seeds 3 into `run` with seeds `complete` already ramped with these options;
+        returns the seeds ramped again and whether a seed's old result was there when it ran."""
+        ran, stale = [], []
+        restarts = {1: None, 2: "/beds/seed2.restart", 3: "/beds/seed3.restart"}
+        for seed in complete:
+            os.makedirs(os.path.join(run, f"seed{seed}"), exist_ok=True)
+            with open(os.path.join(run, f"seed{seed}", "umf_ramp.json"), "w") as f:
+                json.dump({k: v for k, v in one_ramp(options(), 2.3, 2.2, restarts[seed]).items() if k != "curve"}, f)
+
+        def coupled_run(command):
+            folder = command[command.index("--run-dir") + 1]
+            ran.append(int(folder[-1]))
+            stale.append(os.path.exists(os.path.join(folder, "umf_ramp.json")))
+            return subprocess.CompletedProcess(command, 0)
+
+        def analyse(folder, a, restart=None):  # writes its result beside the ramp, as the real one does
+            result = one_ramp(a, 2.2 + 0.1 * int(folder[-1]), 2.2, restart)
+            os.makedirs(folder, exist_ok=True)
+            with open(os.path.join(folder, "umf_ramp.json"), "w") as f:
+                json.dump({k: v for k, v in result.items() if k != "curve"}, f)
+            return result
+
+        argv = ["rfb_umf_ramp.py", "--G", "10", "--multiple", "1.5", "--ramp", "1.0", "--seeds", "3", "--run-dir", run]
+        with mock.patch.object(ramp.subprocess, "run", coupled_run), mock.patch.object(ramp, "analyse", analyse), \
+                mock.patch.object(ramp, "spun_up_bed", lambda seed, G: restarts[seed]), mock.patch.object(sys, "argv", argv):
+            ramp.main()
+        self.assertAlmostEqual(json.load(open(os.path.join(run, "umf_ramp.json")))["umf_ramp"], 2.4, places=12)
+        return ran, stale
+
+    def test_an_interrupted_measurement_keeps_its_complete_ramps(self):
+        with tempfile.TemporaryDirectory() as run:
+            self.assertEqual(self.measure(run, [1, 3]), ([2], [False]))
+
+    def test_a_finished_measurement_is_made_again_whole(self):
+        with tempfile.TemporaryDirectory() as run:
+            self.measure(run, [])
+            ran, stale = self.measure(run, [])  # the mean is there now: every bed again
+            self.assertEqual(ran, [1, 2, 3])
+            self.assertEqual(stale, [False, False, False])
 
     def test_bad_seed_options_are_refused(self):
         for args, message in ((["--seeds", "0"], "--seeds must be >= 1, got 0"),

@@ -99,9 +99,19 @@ def main():
                 failures.append(f"{name}: refused, but wrote {run_dir}")
             else:
                 print(f"ok: {name}: {message}")
+        # an option that does nothing with the others is said, not passed over in silence (the
+        # bad --frame stops the run before it starts)
+        warning = "Allrun: warning: --umf-seeds is for --umf ramp; with --umf annulus it is ignored"
+        r = subprocess.run([RFB, "--umf", "annulus", "--umf-seeds", "2", "--frame", "sideways", "--run-dir",
+                            os.path.join(work, "warn")], capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+        if r.returncode != 2 or warning not in r.stderr.splitlines():
+            failures.append(f"rfb-reduced --umf annulus --umf-seeds 2: exit {r.returncode}, stderr "
+                            f"{r.stderr.strip()[-300:]!r}; expected 2 and {warning!r}")
+        else:
+            print(f"ok: rfb-reduced --umf annulus --umf-seeds 2: {warning}")
     if failures:
         sys.exit("\n".join(failures))
-    print(f"{len(CASES) + 3} passed, 0 failed")
+    print(f"{len(CASES) + 4} passed, 0 failed")
 
 
 if __name__ == "__main__":

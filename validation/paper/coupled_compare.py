@@ -63,10 +63,13 @@ def results_cut(run, end, out):
 
 def rfb_compare(a, b, out, tolerances=None):
     """rfb-compare A B --out OUT [--tolerances FILE]: (exit status, metrics of metrics.json)."""
+    # paths relative to the repository root, run from there: the committed reports name no machine's folders
+    def rel(path):
+        return os.path.relpath(path, pr.ROOT)
     command = [os.path.join(build_bin(), "rfb-compare"),
-               a, b, "--out", out] + (["--tolerances", tolerances] if tolerances else [])
+               rel(a), rel(b), "--out", rel(out)] + (["--tolerances", rel(tolerances)] if tolerances else [])
     print("coupled_compare: " + " ".join(command), flush=True)
-    status = subprocess.run(command).returncode
+    status = subprocess.run(command, cwd=pr.ROOT).returncode
     if status not in (0, 1):
         sys.exit(f"coupled_compare: rfb-compare failed ({status}) on {a} {b}")
     return status, json.load(open(os.path.join(out, "metrics.json")))["metrics"]

@@ -91,8 +91,11 @@ def main():
     fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/slice_against_full.png", dpi=120)
     # rfb-compare's referee report of the two results folders (exit 1 when a metric differs: reported here)
     compare_dir = os.path.join(pr.out_dir(a.quick), "slice_against_full")
-    r = subprocess.run(["/usr/bin/python3", "-m", "rfbcoating.compare", os.path.join(runs["whole"], "results"),
-                        os.path.join(runs["slice"], "results"), "--out", compare_dir],
+    # paths relative to the repository root, run from there: the committed report names no machine's folders
+    r = subprocess.run(["/usr/bin/python3", "-m", "rfbcoating.compare",
+                        os.path.relpath(os.path.join(runs["whole"], "results"), pr.ROOT),
+                        os.path.relpath(os.path.join(runs["slice"], "results"), pr.ROOT),
+                        "--out", os.path.relpath(compare_dir, pr.ROOT)], cwd=pr.ROOT,
                        env=dict(os.environ, PYTHONPATH=os.path.join(pr.ROOT, "python")), capture_output=True, text=True)
     if r.returncode not in (0, 1):
         sys.exit(f"slice_against_full: rfb-compare failed ({r.returncode}): {r.stderr.strip()}")
