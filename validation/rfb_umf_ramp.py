@@ -217,14 +217,8 @@ def combine(run, a, results):
         ax.axvline(r["umf_ramp"], color=f"C{seed - 1}", lw=0.7, ls=":")
     ax.axvline(mean, color="k", ls="-.", label=f"mean u_mf(ramp) {mean:.2f} +- {sem:.2f} m/s (standard error)")
     ax.axhline(result["weight_pa"], color="k", ls="--", lw=0.8, label=f"fully fluidized {result['weight_pa']:.0f} Pa")
-    ax.set_ylim(0, 2.5 * result["weight_pa"])
-    ax.set_xlabel("u0 at the distributor (m/s)")
-    ax.set_ylabel("bed pressure drop (Pa)")
-    ax.set_title(f"RFB {a.G:g} G, reduced slice: pressure-drop ramps of {n} beds")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(run, "umf_ramp.png.tmp.png"), dpi=120)
-    os.replace(os.path.join(run, "umf_ramp.png.tmp.png"), os.path.join(run, "umf_ramp.png"))
+    save_plot(fig, ax, result["weight_pa"], f"RFB {a.G:g} G, reduced slice: pressure-drop ramps of {n} beds",
+              os.path.join(run, "umf_ramp.png"))
     # the drivers read umf_ramp.json: written last, whole, then renamed
     with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
         json.dump(result, f, indent=1)
@@ -311,15 +305,22 @@ def analyse(run, a, restart=None):
     ax.axvline(reached, color="C2", ls="-.", label=f"u_mf ramp {reached:.2f} m/s")
     ax.plot(grid, [scale * ergun(g) for g in grid], color="C2", lw=0.8, ls=":", label=f"{scale:.2f} x Ergun (packed branch fit)")
     ax.axhline(plateau, color="C2", lw=0.8, ls="--", label=f"plateau {plateau:.0f} Pa")
+    save_plot(fig, ax, weight, f"RFB {a.G:g} G, reduced slice: pressure-drop ramp", os.path.join(run, "umf_ramp.png"))
+    print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
+    return dict(result, curve=(u, bed_dp))
+
+
+def save_plot(fig, ax, weight, title, path):
+    """A ramp's figure: drop against u0 up to 2.5 weights, written whole (a temporary, then renamed)."""
     ax.set_ylim(0, 2.5 * weight)
     ax.set_xlabel("u0 at the distributor (m/s)")
     ax.set_ylabel("bed pressure drop (Pa)")
-    ax.set_title(f"RFB {a.G:g} G, reduced slice: pressure-drop ramp")
+    ax.set_title(title)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(run, "umf_ramp.png"), dpi=120)
-    print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
-    return dict(result, curve=(u, bed_dp))
+    fig.savefig(path + ".tmp.png", dpi=120)
+    os.replace(path + ".tmp.png", path)
+    plt.close(fig)
 
 
 def moving_average(values, window):
