@@ -43,7 +43,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import params as paper_params  # noqa: E402
 from rfbcoating.bed import analyse_bed  # noqa: E402
-from rfbcoating.runs import RUN_VERSION, read_coupled_case, reduced_bed_folder, spun_up_bed  # noqa: E402
+from rfbcoating.runs import read_coupled_case, reduced_bed_folder, run_version, spun_up_bed  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 SEEDS = 3  # beds a u_mf(ramp) is the mean over (cases/common/run_rfb_coupled.sh --umf-seeds)
@@ -92,11 +92,15 @@ def main():
         check(a, result["umf_ramp"], result["umf_annulus"], result["plateau_over_weight"])
         return
     # A measurement whose mean is missing was interrupted: its complete ramps are kept. Once the mean
-    # is written, measuring again ramps every bed again.
+    # is written, measuring again ramps every bed again: the beds' old results go first, so that a
+    # measurement stopped half-way leaves no mix of two for a later call (the old mean stays, for a
+    # driver that reads it meanwhile, until the new one replaces it whole).
     interrupted = not os.path.exists(os.path.join(run, "umf_ramp.json"))
     if not interrupted and not a.reuse:
-        # a new measurement: the old mean goes now, so that a stopped one is not taken for it
-        os.remove(os.path.join(run, "umf_ramp.json"))
+        for seed in range(1, a.seeds + 1):
+            old = os.path.join(run, f"seed{seed}", "umf_ramp.json")
+            if os.path.exists(old):
+                os.remove(old)
     results = []
     for seed in range(1, a.seeds + 1):
         print(f"rfb_umf_ramp.py: bed of seed {seed} of {a.seeds}", flush=True)
@@ -120,7 +124,7 @@ def ramp(run, a, restart, keep_complete):
     """One ramp of the bed `restart` (None: the driver's default bed) into `run`, analysed; with
     keep_complete a complete ramp there with the same options is analysed again instead of run again."""
     if a.reuse and not os.path.exists(os.path.join(run, "postProcessing", "pressureDrop.dat")):
-        sys.exit(f"rfb_umf_ramp.py: --reuse: no ramp in {run}; run without --reuse")
+        sys.exit(f"rfb_umf_ramp.py: --reuse: no ramp in {run} (postProcessing/pressureDrop.dat); run without --reuse")
     if not a.reuse and not (keep_complete and same_ramp(run, a, restart)):
         # the ramp's result goes before the run writes over its data: a run that stops leaves no
         # umf_ramp.json beside half of a ramp for a later call to take as complete
@@ -144,7 +148,9 @@ def ramp_options(a, restart):
             "voidage_smoothing": a.voidage_smoothing, "swirl": a.swirl, "model": a.model,
             "fluid_velocity": a.fluid_velocity, "viscous": not a.inviscid, "steps": a.steps,
             "filter_wall": a.filter_wall, "np": a.np, "restart": restart,
-            "run_version": RUN_VERSION}  # a ramp of another solver version is made again
+            # a ramp of another solver version is made again (the drivers' stamp: the divided
+            # voidage has a version of its own)
+            "run_version": run_version(["--voidage", a.voidage])}
 
 
 def same_ramp(run, a, restart):
@@ -229,6 +235,8 @@ def combine(run, a, results):
 
 def first_dump(run):
     folder = os.path.join(run, "VTK-particles")
+    if not os.path.isdir(folder):
+        sys.exit(f"rfb_umf_ramp.py: {folder}: missing (no particle dumps of the ramp)")
     dumps = [f for f in os.listdir(folder) if f.startswith("particles_") and f.endswith(".txt") and "final" not in f]
     if not dumps:
         sys.exit(f"{folder}: no particle dumps")
@@ -257,6 +265,9 @@ def analyse(run, a, restart=None):
     rows = [l.split() for l in open(os.path.join(run, "postProcessing", "pressureDrop.dat")) if not l.startswith("#")]
     t = [float(r[0]) for r in rows]
     total = [float(r[1]) for r in rows]
+    if not t or t[-1] < 0.999 * a.ramp:  # a ramp stopped part-way has no plateau to read (--reuse)
+        sys.exit(f"rfb_umf_ramp.py: the ramp in {run} ends at t = {t[-1] if t else 0:g} s, before --ramp {a.ramp:g} s: "
+                 "it did not finish; run it again")
     u = [u_end * min(ti / a.ramp, 1.0) for ti in t]
     window = max(1, int(round(a.smooth / (t[1] - t[0])))) if len(t) > 1 else 1
     smooth = moving_average(total, window)
@@ -285,16 +296,21 @@ def analyse(run, a, restart=None):
                      f"(ratio {bed_dp[k] / ergun(u[k]):.3f})")
     text = "\n".join(lines)
     print(text)
-    open(os.path.join(run, "umf_ramp.txt"), "w").write(text + "\n")
-    # machine-readable, for the case drivers' --umf ramp (written whole, then renamed)
+    with open(os.path.join(run, "umf_ramp.txt.tmp"), "w") as f:
+        f.write(text + "\n")
+    os.replace(os.path.join(run, "umf_ramp.txt.tmp"), os.path.join(run, "umf_ramp.txt"))
     result = ramp_options(a, restart)
+    if a.reuse:
+        # a ramp analysed again keeps the version it was made with (unknown when it has no record):
+        # the current one is not stamped onto an older ramp
+        try:
+            result["run_version"] = json.load(open(os.path.join(run, "umf_ramp.json")))["run_version"]
+        except (OSError, ValueError, KeyError):
+            result["run_version"] = "unknown"
     result.update({"umf_ramp": reached, "umf_wenyu": umf_wy,
                    "umf_annulus": u_packed, "umf_surface": u_surface, "packed_branch_over_ergun": scale,
                    "plateau_pa": plateau, "weight_pa": weight, "plateau_over_weight": plateau / weight,
                    "bed_inner_radius": r_i, "bed_voidage": eps, "ramp_end_u0": u_end})
-    with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
-        json.dump(result, f, indent=1)
-    os.replace(os.path.join(run, "umf_ramp.json.tmp"), os.path.join(run, "umf_ramp.json"))
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(u, bed_dp, label=f"cfdDemFoam, bed (inlet - outlet - freeboard), {a.smooth * 1e3:.0f} ms average")
@@ -307,6 +323,12 @@ def analyse(run, a, restart=None):
     ax.axhline(plateau, color="C2", lw=0.8, ls="--", label=f"plateau {plateau:.0f} Pa")
     save_plot(fig, ax, weight, f"RFB {a.G:g} G, reduced slice: pressure-drop ramp", os.path.join(run, "umf_ramp.png"))
     print(f"wrote {run}/umf_ramp.png and umf_ramp.txt")
+    if not math.isfinite(reached):  # no json: a cached NaN would stop every driver run after it
+        sys.exit(f"rfb_umf_ramp.py: the ramp in {run} gave no u_mf ({reached}): see {run}/umf_ramp.png; no umf_ramp.json written")
+    # machine-readable, for the case drivers' --umf ramp: written last, whole, then renamed
+    with open(os.path.join(run, "umf_ramp.json.tmp"), "w") as f:
+        json.dump(result, f, indent=1)
+    os.replace(os.path.join(run, "umf_ramp.json.tmp"), os.path.join(run, "umf_ramp.json"))
     return dict(result, curve=(u, bed_dp))
 
 

@@ -145,12 +145,12 @@ done
 number --ramp "$ramp"; positive --filter "$filter"; positive --G "$G"; positive --umf-multiple "$multiple"
 G=$(awk -v g="$G" 'BEGIN { printf "%g", g }')  # one spelling per G (20.0 and 20 share a bed and a u_mf cache)
 integer --np "$np"; integer --steps "$steps"; integer --track-seed "$trackSeed"; integer --umf-seeds "$umfSeeds"; number --voidage-smoothing "$smoothing"
-if [[ -n "${umfSeedsGiven:-}" && "$umf" != ramp ]]; then echo "Allrun: warning: --umf-seeds is for --umf ramp; with --umf $umf it is ignored" >&2; fi
 dem_numerics_finish
 integer --radial-cells "$radialCells"; integer --tangential-cells "$tangentialCells"; positive --grading "$grading"
 (( tangentialCells % 3 == 0 )) || die "--tangential-cells must be a multiple of 3 (three 120-degree blocks), got '$tangentialCells'"
 [[ "$frame" == rotating || "$frame" == lab ]] || die "--frame must be rotating or lab, got '$frame'"
 [[ "$umf" == ramp || "$umf" == wenyu || "$umf" == annulus ]] || die "--umf must be ramp, annulus or wenyu, got '$umf'"
+if [[ -n "${umfSeedsGiven:-}" && "$umf" != ramp ]]; then echo "Allrun: warning: --umf-seeds is for --umf ramp; with --umf $umf it is ignored" >&2; fi
 positive --half-angle "$halfAngle"; awk -v a="$halfAngle" 'BEGIN { exit !(a < 90) }' || die "--half-angle must be in (0, 90), got '$halfAngle'"
 [[ -n "$coneHeight" ]] && positive --cone-height "$coneHeight"
 [[ "$swirl" == none || "$swirl" == vessel || "$swirl" == slip ]] || die "--swirl must be none, vessel or slip, got '$swirl'"
@@ -256,8 +256,11 @@ case "$umf" in
         mkdir -p "$(dirname "$umfCache")"
         exec 9> "$umfCache.lock"
         flock 9 || die "cannot lock $umfCache.lock"
-        if [[ ! -f "$umfCache/umf_ramp.json" ]]; then
-            echo "Allrun: no measured u_mf in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G, the ramps of $umfSeeds beds)"
+        # a mean measured by another solver version (its run_version, rfbcoating.runs.run_version) is
+        # measured again, as a missing one is
+        if ! "$PYTHON" -c "import json, sys; from rfbcoating.runs import run_version; sys.exit(json.load(open(sys.argv[1])).get('run_version') != run_version(['--voidage', sys.argv[2]]))" \
+                "$umfCache/umf_ramp.json" "$voidage" 2> /dev/null; then
+            echo "Allrun: no u_mf measured by this solver version in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G, the ramps of $umfSeeds beds)"
             "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --seeds "$umfSeeds" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --filter-wall "$filterWall" --swirl "$swirl" \
                 --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \
                 --run-dir "$umfCache" > "$umfCache.log" 2>&1 || die "measuring u_mf failed: see $umfCache.log (or use --umf annulus)"

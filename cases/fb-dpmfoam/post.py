@@ -286,8 +286,8 @@ def main(argv=None):
     final = cms[-1]
     half = pt >= pt[-1] / 2
     # a run inside the repository is named from its root: committed summaries hold no machine's folders
-    root = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-    named = os.path.relpath(run, root) if run.startswith(root + os.sep) else run
+    root = os.path.realpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+    named = os.path.relpath(os.path.realpath(run), root) if os.path.realpath(run).startswith(root + os.sep) else run
     summary = {"run": named, "samples": int(len(times)), "sample_interval_s": sample, "t_end": float(times[-1]),
                "coating_start": coat_start, "cv_end": coating.cv(final), "never_coated_end": coating.never_coated(final),
                "mean_cm_end": coating.mean(final),

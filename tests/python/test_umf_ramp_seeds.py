@@ -100,9 +100,10 @@ class Resume(unittest.TestCase):
     stubbed: a measurement whose mean is missing keeps its complete ramps; one whose mean is there
     ramps every bed again; a ramp about to run leaves no result of an earlier ramp behind."""
 
-    def measure(self, run, complete):
+    def measure(self, run, complete, stop_at=None):
         """Run main() --seeds 3 into `run` with seeds `complete` already ramped with these options;
-        returns the seeds ramped again and whether a seed's old result was there when it ran."""
+        returns the seeds ramped again and whether another seed's old result was there when each
+        ran. stop_at: the run of that seed is killed (the measurement stops there)."""
         ran, stale = [], []
         restarts = {1: None, 2: "/beds/seed2.restart", 3: "/beds/seed3.restart"}
         for seed in complete:
@@ -113,7 +114,12 @@ class Resume(unittest.TestCase):
         def coupled_run(command):
             folder = command[command.index("--run-dir") + 1]
             ran.append(int(folder[-1]))
-            stale.append(os.path.exists(os.path.join(folder, "umf_ramp.json")))
+            # any bed's result still there from an earlier measurement (the ones ramped in this
+            # measurement so far are this one's)
+            stale.append(any(os.path.exists(os.path.join(run, f"seed{k}", "umf_ramp.json"))
+                             for k in range(int(folder[-1]), 4)))
+            if int(folder[-1]) == stop_at:
+                raise KeyboardInterrupt  # killed
             return subprocess.CompletedProcess(command, 0)
 
         def analyse(folder, a, restart=None):  # writes its result beside the ramp, as the real one does
@@ -126,13 +132,16 @@ class Resume(unittest.TestCase):
         argv = ["rfb_umf_ramp.py", "--G", "10", "--multiple", "1.5", "--ramp", "1.0", "--seeds", "3", "--run-dir", run]
         with mock.patch.object(ramp.subprocess, "run", coupled_run), mock.patch.object(ramp, "analyse", analyse), \
                 mock.patch.object(ramp, "spun_up_bed", lambda seed, G: restarts[seed]), mock.patch.object(sys, "argv", argv):
-            ramp.main()
+            try:
+                ramp.main()
+            except KeyboardInterrupt:
+                return ran, stale
         self.assertAlmostEqual(json.load(open(os.path.join(run, "umf_ramp.json")))["umf_ramp"], 2.4, places=12)
         return ran, stale
 
     def test_an_interrupted_measurement_keeps_its_complete_ramps(self):
         with tempfile.TemporaryDirectory() as run:
-            self.assertEqual(self.measure(run, [1, 3]), ([2], [False]))
+            self.assertEqual(self.measure(run, [1, 3])[0], [2])  # seeds 1 and 3 kept (theirs, same options)
 
     def test_a_finished_measurement_is_made_again_whole(self):
         with tempfile.TemporaryDirectory() as run:
@@ -140,6 +149,33 @@ class Resume(unittest.TestCase):
             ran, stale = self.measure(run, [])  # the mean is there now: every bed again
             self.assertEqual(ran, [1, 2, 3])
             self.assertEqual(stale, [False, False, False])
+
+    def test_a_measurement_stopped_half_way_mixes_no_two(self):
+        with tempfile.TemporaryDirectory() as run:
+            self.measure(run, [])
+            mean = os.path.join(run, "umf_ramp.json")
+            ran, _ = self.measure(run, [], stop_at=2)  # measured again, killed in the second bed's ramp
+            self.assertEqual(ran, [1, 2])
+            self.assertTrue(os.path.exists(mean))  # the old mean stays for a driver until replaced whole
+            ran, stale = self.measure(run, [])  # every bed again: none of the stopped one's or the first's
+            self.assertEqual((ran, stale), ([1, 2, 3], [False, False, False]))
+
+    def test_reuse_starts_no_simulation_and_names_what_is_missing(self):
+        def no_spin_up(seed, G):
+            raise AssertionError("--reuse spun a bed up")
+        with tempfile.TemporaryDirectory() as run:
+            argv = ["rfb_umf_ramp.py", "--seeds", "3", "--reuse", "--run-dir", run]
+            with mock.patch.object(ramp, "spun_up_bed", no_spin_up), mock.patch.object(sys, "argv", argv), \
+                    mock.patch.object(ramp, "reduced_bed_folder", lambda G, seed, quick: os.path.join(run, f"bed{seed}")):
+                with self.assertRaises(SystemExit) as stop:
+                    ramp.main()  # seed 1's ramp is missing
+                self.assertIn("--reuse: no ramp in", str(stop.exception.code))
+                os.makedirs(os.path.join(run, "seed1", "postProcessing"))
+                open(os.path.join(run, "seed1", "postProcessing", "pressureDrop.dat"), "w").close()
+                with mock.patch.object(ramp, "analyse", lambda folder, a, restart=None: one_ramp(a, 2.3, 2.2)):
+                    with self.assertRaises(SystemExit) as stop:
+                        ramp.main()  # seed 2's bed is missing
+                self.assertIn("--reuse: the bed of seed 2 is missing", str(stop.exception.code))
 
     def test_bad_seed_options_are_refused(self):
         for args, message in ((["--seeds", "0"], "--seeds must be >= 1, got 0"),

@@ -100,18 +100,21 @@ def main():
             else:
                 print(f"ok: {name}: {message}")
         # an option that does nothing with the others is said, not passed over in silence (the
-        # bad --frame stops the run before it starts)
+        # bad --half-angle stops the run before it starts)
         warning = "Allrun: warning: --umf-seeds is for --umf ramp; with --umf annulus it is ignored"
-        r = subprocess.run([RFB, "--umf", "annulus", "--umf-seeds", "2", "--frame", "sideways", "--run-dir",
-                            os.path.join(work, "warn")], capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
-        if r.returncode != 2 or warning not in r.stderr.splitlines():
-            failures.append(f"rfb-reduced --umf annulus --umf-seeds 2: exit {r.returncode}, stderr "
-                            f"{r.stderr.strip()[-300:]!r}; expected 2 and {warning!r}")
-        else:
-            print(f"ok: rfb-reduced --umf annulus --umf-seeds 2: {warning}")
+        for umf, warned in (["--umf", "annulus"], True), ([], False):  # the default --umf ramp uses it: no warning
+            r = subprocess.run([RFB] + umf + ["--umf-seeds", "2", "--half-angle", "95", "--run-dir", os.path.join(work, "warn")],
+                               capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
+            said = any(l.startswith("Allrun: warning: --umf-seeds") for l in r.stderr.splitlines())
+            name = f"rfb-reduced {' '.join(umf + ['--umf-seeds', '2'])}"
+            if r.returncode != 2 or said != warned or (warned and warning not in r.stderr.splitlines()):
+                failures.append(f"{name}: exit {r.returncode}, stderr {r.stderr.strip()[-300:]!r}; expected 2 and "
+                                + (repr(warning) if warned else "no warning"))
+            else:
+                print(f"ok: {name}: " + (warning if warned else "no warning"))
     if failures:
         sys.exit("\n".join(failures))
-    print(f"{len(CASES) + 4} passed, 0 failed")
+    print(f"{len(CASES) + 5} passed, 0 failed")
 
 
 if __name__ == "__main__":

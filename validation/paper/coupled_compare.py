@@ -66,7 +66,7 @@ def rfb_compare(a, b, out, tolerances=None):
     # paths relative to the repository root, run from there: the committed reports name no machine's folders
     def rel(path):
         return os.path.relpath(path, pr.ROOT)
-    command = [os.path.join(build_bin(), "rfb-compare"),
+    command = [os.path.join(os.path.abspath(build_bin()), "rfb-compare"),
                rel(a), rel(b), "--out", rel(out)] + (["--tolerances", rel(tolerances)] if tolerances else [])
     print("coupled_compare: " + " ".join(command), flush=True)
     status = subprocess.run(command, cwd=pr.ROOT).returncode
