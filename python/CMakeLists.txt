@@ -15,7 +15,8 @@ endforeach()
 # bed's load, the MPI launcher, the coupled run's numbers, the logged run of the checks, taking a
 # run back to its checkpoint (--resume), a trend against the seed spread, the work-precision
 # study's choice of the presets, the FB post-processing's first-entry windows, the FB comparison's
-# spread tolerances and e-folding times, u_mf(ramp)'s mean over several beds;
+# spread tolerances and e-folding times, u_mf(ramp)'s mean over several beds, the FB summary's cost
+# of a run made in pieces;
 # rfb-compare through the build's wrapper.
 foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
               "rfbcoating_coating_statistics_match_hand_values;test_coating.py"
@@ -30,7 +31,8 @@ foreach(_test "rfbcoating_results_round_trip_and_bad_inputs;test_results.py"
               "work_precision_presets_follow_the_study_rule;test_work_precision_presets.py"
               "fb_post_first_entry_windows_match_a_hand_made_run;test_fb_post_windows.py"
               "fb_compare_spread_tolerances_and_efolding_match_hand_values;test_fb_compare_tail.py"
-              "umf_ramp_mean_over_beds_matches_hand_values;test_umf_ramp_seeds.py")
+              "umf_ramp_mean_over_beds_matches_hand_values;test_umf_ramp_seeds.py"
+              "fb_summary_cost_sums_the_pieces_of_a_continued_run;test_fb_solver_cost.py")
   list(GET _test 0 _name)
   list(GET _test 1 _file)
   add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/${_file})
@@ -47,6 +49,6 @@ set_tests_properties(rfbcoating_results_round_trip_and_bad_inputs rfbcoating_coa
                      work_precision_presets_follow_the_study_rule
                      fb_post_first_entry_windows_match_a_hand_made_run
                      fb_compare_spread_tolerances_and_efolding_match_hand_values
-                     umf_ramp_mean_over_beds_matches_hand_values
+                     umf_ramp_mean_over_beds_matches_hand_values fb_summary_cost_sums_the_pieces_of_a_continued_run
                      rfb_compare_self_zero_scaled_cv_fails_bad_inputs_exit_2 PROPERTIES LABELS unit
                      ENVIRONMENT PYTHONPATH=${PROJECT_SOURCE_DIR}/python)

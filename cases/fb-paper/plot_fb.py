@@ -73,6 +73,28 @@ def dump_step(path):
         return int(f.readline())
 
 
+def solver_cost(run):
+    """(wall s, DEM %, CFD %, coupling %, pieces) of cfdDemFoam over the whole run, or None without a
+    progress line. A run continued from a checkpoint keeps the earlier pieces' logs as
+    log.cfdDemFoam.until-<T> (rfbcoating.checkpoint), and each piece's wall clock starts at 0: the
+    wall time is the sum of each piece's last progress line, the shares weighted by the pieces'
+    wall times."""
+    earlier = sorted((f for f in os.listdir(run) if f.startswith("log.cfdDemFoam.until-")),
+                     key=lambda f: float(f.rsplit("until-", 1)[1]))
+    pieces = []
+    for path in [os.path.join(run, f) for f in earlier] + [os.path.join(run, "log.cfdDemFoam")]:
+        prog = [l for l in open(path, errors="replace") if l.startswith("progress:")] if os.path.exists(path) else []
+        m = re.search(r"wall ([0-9.eE+-]+) s.*DEM ([0-9.eE+-]+) %, CFD ([0-9.eE+-]+) %, coupling ([0-9.eE+-]+) %",
+                      prog[-1]) if prog else None
+        if m:
+            pieces.append([float(g) for g in m.groups()])
+    if not pieces:
+        return None
+    wall = sum(p[0] for p in pieces)
+    shares = [sum(p[0] * p[k] for p in pieces) / max(wall, 1e-12) for k in (1, 2, 3)]
+    return (wall, *shares, len(pieces))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
@@ -277,16 +299,18 @@ def main():
         fig.savefig(os.path.join(run, "particles.png"), dpi=110)
         plt.close(fig)
 
-    # ---- cost: the last progress line
+    # ---- cost: every piece of the run (solver_cost)
+    cost = solver_cost(run)
+    if cost:
+        wall, dem, cfd, cpl, n = cost
+        S.update({"wall_solver_s": wall, "dem_percent": dem, "cfd_percent": cfd, "coupling_percent": cpl,
+                  "solver_pieces": n})
+        lines.append("cost: cfdDemFoam %.1f s for %.3f s simulated (%.0f s per simulated s%s); DEM %.1f %%, CFD %.1f %%, "
+                     "coupling %.1f %%" % (wall, t[-1], wall / max(t[-1], 1e-12),
+                                          ", %d pieces" % n if n > 1 else "", dem, cfd, cpl))
     log = os.path.join(run, "log.cfdDemFoam")
     prog = [l for l in open(log, errors="replace") if l.startswith("progress:")] if os.path.exists(log) else []
     if prog:
-        m = re.search(r"wall ([0-9.eE+-]+) s.*DEM ([0-9.eE+-]+) %, CFD ([0-9.eE+-]+) %, coupling ([0-9.eE+-]+) %", prog[-1])
-        if m:
-            wall, dem, cfd, cpl = (float(g) for g in m.groups())
-            S.update({"wall_solver_s": wall, "dem_percent": dem, "cfd_percent": cfd, "coupling_percent": cpl})
-            lines.append("cost: cfdDemFoam %.1f s for %.3f s simulated (%.0f s per simulated s); DEM %.1f %%, CFD %.1f %%, "
-                         "coupling %.1f %%" % (wall, t[-1], wall / max(t[-1], 1e-12), dem, cfd, cpl))
         m = re.search(r"outside mesh (\d+)", prog[-1])
         if m:
             S["outside_mesh_last"] = int(m.group(1))
