@@ -79,8 +79,12 @@ def solver_cost(run):
     log.cfdDemFoam.until-<T> (rfbcoating.checkpoint), and each piece's wall clock starts at 0: the
     wall time is the sum of each piece's last progress line, the shares weighted by the pieces'
     wall times."""
-    earlier = sorted((f for f in os.listdir(run) if f.startswith("log.cfdDemFoam.until-")),
-                     key=lambda f: float(f.rsplit("until-", 1)[1]))
+    def end_time(name):  # the T of log.cfdDemFoam.until-<T>, None for any other file
+        try:
+            return float(name.rsplit("until-", 1)[1]) if name.startswith("log.cfdDemFoam.until-") else None
+        except ValueError:
+            return None
+    earlier = sorted((f for f in os.listdir(run) if end_time(f) is not None), key=end_time)
     pieces = []
     for path in [os.path.join(run, f) for f in earlier] + [os.path.join(run, "log.cfdDemFoam")]:
         prog = [l for l in open(path, errors="replace") if l.startswith("progress:")] if os.path.exists(path) else []

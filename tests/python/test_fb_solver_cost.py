@@ -36,6 +36,7 @@ class SolverCost(unittest.TestCase):
             self.write(run, "log.cfdDemFoam.until-10", [progress(10.0, 600.0, 45, 45, 10)])
             self.write(run, "log.cfdDemFoam.until-2.5", [progress(1.0, 50.0, 1, 1, 1), progress(2.51, 300.0, 50, 40, 10)])
             self.write(run, "log.cfdDemFoam", [progress(10.8, 200.0, 35, 55, 10)])
+            self.write(run, "log.cfdDemFoam.until-8.1.orig", [progress(8.12, 999.0, 1, 1, 1)])  # not a piece
             wall, dem, cfd, cpl, n = plot_fb.solver_cost(run)
             self.assertEqual((wall, n), (1200.0, 4))
             self.assertAlmostEqual(dem, (300 * 50 + 100 * 40 + 600 * 45 + 200 * 35) / 1200.0, places=12)
