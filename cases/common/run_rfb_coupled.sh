@@ -19,7 +19,7 @@ Usage: Allrun [options]
                        simulated pressure ramp on the reduced slice (validation/rfb_umf_ramp.py:
                        packed-bed line meeting the plateau), per G, voidage method, filter (and its wall), swirl,
                        gas model and coupling interval, the mean over the ramps of --umf-seeds beds;
-                       cached in cases/rfb-reduced/run/umf-ramp/ and made when missing (about 1-1.5 min
+                       cached in cases/rfb-reduced/run/umf-ramp/ and made when missing or of another run version (1-1.5 min
                        per bed, plus the spin-up of each bed at that G, about 1.5 min);
                      annulus: the fast estimate, Ergun over the packed annulus with U = u0 R / r;
                      wenyu: Wen & Yu at omega^2 R (blows the paper's bed onto the filter at 1.8 of it);
