@@ -43,6 +43,7 @@ import sys
 import tempfile
 
 from rfbcoating.runs import build_bin
+from rfbcoating.results import save_figure
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 COMMON = os.path.join(ROOT, "cases", "common")
@@ -301,7 +302,7 @@ def plot_shares(shares, configs, ranks, path):
     ax.set_ylabel("fix spray/coating, % of the DEM loop")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     print(f"wrote {path}")
 
 

@@ -200,7 +200,7 @@ def main():
     out = os.path.join(ROOT, "validation", "run", "cv-prediction-quick") if a.quick else \
         os.path.join(ROOT, "validation", "results", "cv_prediction")
     os.makedirs(out, exist_ok=True)
-    fig.savefig(os.path.join(out, "cv_prediction.png"), dpi=110)
+    results.save_figure(fig, os.path.join(out, "cv_prediction.png"), dpi=110)
     with open(os.path.join(out, "cv_prediction.csv.tmp"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["source", "time", "cv_predicted", "band_low", "band_high", "cv_measured"])

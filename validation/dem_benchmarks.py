@@ -28,6 +28,7 @@ import sys
 import matplotlib
 
 from rfbcoating.runs import build_bin
+from rfbcoating.results import save_figure
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -45,7 +46,7 @@ def read(folder, name):
 
 def save(fig, folder, name):
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, name), dpi=110)
+    save_figure(fig, os.path.join(folder, name), dpi=110)
     plt.close(fig)
 
 

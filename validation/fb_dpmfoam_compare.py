@@ -38,6 +38,7 @@ import sys
 import tempfile
 
 from rfbcoating.runs import build_bin
+from rfbcoating.results import save_figure
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CASE = os.path.join(ROOT, "cases", "fb-dpmfoam")
@@ -129,7 +130,7 @@ def tail_report(out, runs, coat):
     ax2.set_ylabel("first entries into the spray zone per window")
     ax2.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "tail.png"), dpi=110)
+    save_figure(fig, os.path.join(out, "tail.png"), dpi=110)
     plt.close(fig)
     with open(os.path.join(out, "tail.csv.tmp"), "w") as f:
         f.write("name,run,t_start,t_end,first_entries,zone_samples,rising_samples,rising_mean_x,rising_share_right,"

@@ -36,6 +36,7 @@ import sys
 import tempfile
 
 from rfbcoating import runs
+from rfbcoating.results import save_figure
 from rfbcoating.bed import analyse_bed
 from rfbcoating.liggghts import read_dump
 from rfbcoating.testing import make_annulus_case, spun_up_bed, work_folder
@@ -206,8 +207,7 @@ def plot(points, path):
     axes[0].legend(fontsize=8)
     fig.suptitle("Frozen packed annulus (the spun-up reduced bed, u0 = 1 m/s) against Ergun")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
+    save_figure(fig, path, dpi=110)
 
 
 def properties(method, smoothing, u0):

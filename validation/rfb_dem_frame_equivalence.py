@@ -42,6 +42,7 @@ import time
 import numpy as np
 
 from rfbcoating import params as paper_params
+from rfbcoating.results import save_figure
 from rfbcoating.bed import analyse_bed
 from rfbcoating.runs import read_run_info
 
@@ -148,7 +149,7 @@ def plot(rot, lab, png):
     ax.grid(alpha=0.3)
     ax.legend(loc="upper left", fontsize=9)
     fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    save_figure(fig, png, dpi=120)
     plt.close(fig)
 
 

@@ -42,6 +42,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import params as paper_params  # noqa: E402
+from rfbcoating.results import save_figure  # noqa: E402
 from rfbcoating.bed import analyse_bed  # noqa: E402
 from rfbcoating.runs import read_coupled_case, reduced_bed_folder, run_version, spun_up_bed  # noqa: E402
 
@@ -340,8 +341,7 @@ def save_plot(fig, ax, weight, title, path):
     ax.set_title(title)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=120)
-    os.replace(path + ".tmp.png", path)
+    save_figure(fig, path, dpi=120)
     plt.close(fig)
 
 

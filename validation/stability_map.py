@@ -54,6 +54,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import params, runs  # noqa: E402
+from rfbcoating.results import save_figure  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, ".."))
@@ -327,7 +328,7 @@ def plot(name, rows, out):
                  + ", short coupled runs", fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, f"map_{name}.png"), dpi=110)
+    save_figure(fig, os.path.join(out, f"map_{name}.png"), dpi=110)
     plt.close(fig)
 
 

@@ -294,7 +294,7 @@ def plot(quantity, rows, floor, paper_cost, out):
     ax.set_title(f"work-precision: {quantity} (reduced RFB, 10 G, 1.8 u_mf)", fontsize=9)
     ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, f"wp_{quantity}.png"), dpi=110)
+    rr.save_figure(fig, os.path.join(out, f"wp_{quantity}.png"), dpi=110)
     plt.close(fig)
 
 

@@ -18,6 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from rfbcoating import circulation  # noqa: E402
+from rfbcoating.results import save_figure  # noqa: E402
 from rfbcoating.liggghts import read_dump  # noqa: E402
 from rfbcoating.openfoam import read_field, read_pressure_drop  # noqa: E402
 from rfbcoating.bed_load import turning_load  # noqa: E402
@@ -51,7 +52,7 @@ def bed_radius(run, case, lines):
     ax2.plot(t, on_filter, color="C3", lw=0.8, label="within 5 mm of the filter")
     ax2.set_ylabel("particles within 5 mm of the filter (%)", color="C3")
     ax.legend(loc="lower left", fontsize=8)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "bed_radius.png"), dpi=120)
+    fig.tight_layout(); save_figure(fig, os.path.join(run, "bed_radius.png"), dpi=120)
     lines.append(f"particle radius at the end: 10 % inside {1e3 * p10[-1]:.1f} mm, median {1e3 * p50[-1]:.1f} mm; "
                  f"within 5 mm of the filter: {on_filter[-1]:.1f} % (most {max(on_filter):.1f} %)")
 
@@ -97,7 +98,7 @@ def bubbling(run, case, lines):
     ax.set_ylim(0, 1e3 * R_VESSEL)
     ax.set_title(f"voidage at t = {times[-1]} s (mid-depth)", fontsize=9)
     fig.colorbar(sc, ax=ax, label="voidage", shrink=0.8)
-    fig.tight_layout(); fig.savefig(os.path.join(run, "voidage_map.png"), dpi=120)
+    fig.tight_layout(); save_figure(fig, os.path.join(run, "voidage_map.png"), dpi=120)
 
 
 def paper_circulation(run, period):
@@ -134,7 +135,7 @@ def main():
     ax.set_ylabel("pressure drop (Pa)")
     ax.legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(a.run, "pressure_drop.png"), dpi=120)
+    save_figure(fig, os.path.join(a.run, "pressure_drop.png"), dpi=120)
     coating = os.path.join(post, "coating.csv")
     lines = []
     if os.path.exists(coating):
@@ -151,7 +152,7 @@ def main():
             ax.set_xlabel("coating time (s, from the spray start)")
             ax.set_ylabel("Cv of C_m (eq. 19)")
             fig.tight_layout()
-            fig.savefig(os.path.join(a.run, "coating_cv.png"), dpi=120)
+            save_figure(fig, os.path.join(a.run, "coating_cv.png"), dpi=120)
             last = data[-1]
             period = 2 * math.pi / a.omega
             exact = float(last["meanCirculationTime"])

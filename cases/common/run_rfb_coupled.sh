@@ -256,10 +256,10 @@ case "$umf" in
         mkdir -p "$(dirname "$umfCache")"
         exec 9> "$umfCache.lock"
         flock 9 || die "cannot lock $umfCache.lock"
-        # a mean measured by another solver version (its run_version, rfbcoating.runs.run_version) is
-        # measured again, as a missing one is
-        if ! "$PYTHON" -c "import json, sys; from rfbcoating.runs import run_version; sys.exit(json.load(open(sys.argv[1])).get('run_version') != run_version(['--voidage', sys.argv[2]]))" \
-                "$umfCache/umf_ramp.json" "$voidage" 2> /dev/null; then
+        # a mean measured by another solver version (its run_version, rfbcoating.runs.run_version),
+        # or with no finite u_mf, is measured again, as a missing one is (umf_cache_is_current)
+        if ! "$PYTHON" -c "import sys; from rfbcoating.runs import umf_cache_is_current; sys.exit(not umf_cache_is_current(sys.argv[1], sys.argv[2]))" \
+                "$umfCache/umf_ramp.json" "$voidage"; then
             echo "Allrun: no u_mf measured by this solver version in $umfCache: measuring it (validation/rfb_umf_ramp.py, reduced slice, $G G, the ramps of $umfSeeds beds)"
             "$PYTHON" "$ROOT/validation/rfb_umf_ramp.py" --G "$G" --seeds "$umfSeeds" --voidage "$voidage" --voidage-smoothing "$smoothing" --filter "$filter" --filter-wall "$filterWall" --swirl "$swirl" \
                 --model "$model" --steps "$steps" --fluid-velocity "$fluidVelocity" $([[ "$viscous" == false ]] && echo --inviscid) \

@@ -31,6 +31,7 @@ import re
 import numpy as np
 
 from rfbcoating import params as paper_params
+from rfbcoating.results import save_figure
 from rfbcoating.liggghts import read_dump
 
 import matplotlib
@@ -149,7 +150,7 @@ def main():
     ax.set_title("FB %s, u0 = %s u_mf" % (info["variant"], info["multiple"]), fontsize=10)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(run, "pressure_drop.png"), dpi=120)
+    save_figure(fig, os.path.join(run, "pressure_drop.png"), dpi=120)
     plt.close(fig)
 
     # ---- coating
@@ -175,7 +176,7 @@ def main():
             ax2.set_ylim(0, 1)
             ax.set_title("FB %s, u0 = %s u_mf: Cv of the coating mass (cf. paper Fig. 13)" % (info["variant"], info["multiple"]), fontsize=10)
             fig.tight_layout()
-            fig.savefig(os.path.join(run, "coating_cv.png"), dpi=120)
+            save_figure(fig, os.path.join(run, "coating_cv.png"), dpi=120)
             plt.close(fig)
             last = data[-1]
             # time spent outside the zone per entry: (N T - total residence) / entries; unlike the
@@ -264,7 +265,7 @@ def main():
     ax[1].set_xlabel("t (s, coupled)")
     ax[1].set_ylabel("height (mm)")
     fig.tight_layout()
-    fig.savefig(os.path.join(run, "bubbling.png"), dpi=120)
+    save_figure(fig, os.path.join(run, "bubbling.png"), dpi=120)
     plt.close(fig)
 
     extent = [mesh["x"][0] * 1e3, mesh["x"][1] * 1e3, mesh["z"][0] * 1e3, mesh["z"][1] * 1e3]
@@ -281,7 +282,7 @@ def main():
         axs[0, 0].set_ylabel("z (mm)")
         fig.colorbar(im, ax=axs.ravel().tolist(), label="voidage", shrink=0.8)
         fig.suptitle("FB %s: voidage, mid-depth cell row" % info["variant"], fontsize=10)
-        fig.savefig(os.path.join(run, "voidage_maps.png"), dpi=110)
+        save_figure(fig, os.path.join(run, "voidage_maps.png"), dpi=110)
         plt.close(fig)
     if snaps:
         pick = sorted(set(np.linspace(0, len(snaps) - 1, min(6, len(snaps))).round().astype(int)))
@@ -300,7 +301,7 @@ def main():
             axs[0, j].set_xlabel("x (mm)")
         axs[0, 0].set_ylabel("z (mm)")
         fig.suptitle("FB %s: particles with |y| < %.0f mm, colour C_m" % (info["variant"], slab * 1e3), fontsize=10)
-        fig.savefig(os.path.join(run, "particles.png"), dpi=110)
+        save_figure(fig, os.path.join(run, "particles.png"), dpi=110)
         plt.close(fig)
 
     # ---- cost: every piece of the run (solver_cost)

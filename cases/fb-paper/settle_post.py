@@ -20,6 +20,7 @@ import re
 import numpy as np
 
 from rfbcoating import params as paper_params
+from rfbcoating.results import save_figure
 from rfbcoating.bed import sphere_samples
 from rfbcoating.liggghts import loop_times, read_dump
 from rfbcoating.runs import read_run_info
@@ -101,7 +102,7 @@ def main():
         ax2.set_xlabel("x (mm)")
         ax2.set_title("settled bed, |y| < %.0f mm" % (0.5e3 * min(depth, 0.006)), fontsize=10)
         fig.tight_layout()
-        fig.savefig(os.path.join(a.run, "settle.png"), dpi=110)
+        save_figure(fig, os.path.join(a.run, "settle.png"), dpi=110)
         plt.close(fig)
     except ImportError:
         pass

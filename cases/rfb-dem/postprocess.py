@@ -16,6 +16,7 @@ import os
 import sys
 
 from rfbcoating import params as paper_params
+from rfbcoating.results import save_figure
 from rfbcoating.bed import analyse_bed
 from rfbcoating.liggghts import loop_times
 from rfbcoating.runs import read_fix_coating as read_coating, read_run_info
@@ -39,7 +40,7 @@ def plot_cv(coat, t0, png, title):
     ax2.set_ylim(0, 1)
     ax.set_title(title, fontsize=10)
     fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    save_figure(fig, png, dpi=120)
     plt.close(fig)
 
 

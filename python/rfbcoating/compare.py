@@ -336,7 +336,7 @@ def plots(out, data, labels):
 
     def save(fig, name, caption):
         fig.tight_layout()
-        fig.savefig(os.path.join(out, name), dpi=110)
+        results.save_figure(fig, os.path.join(out, name), dpi=110)
         plt.close(fig)
         made.append((name, caption))
 

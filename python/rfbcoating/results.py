@@ -73,6 +73,20 @@ class Results:
 
 # ---------------------------------------------------------------------------------------- write
 
+def save_figure(fig, path, **options):
+    """fig.savefig(path, **options), written whole: into a temporary beside it (the same extension,
+    so that matplotlib picks the same format), then renamed. A figure stopped half-way leaves the
+    last complete one, never a truncated PNG."""
+    stem, ext = os.path.splitext(path)
+    tmp = "%s.tmp.%d%s" % (stem, os.getpid(), ext)
+    try:
+        fig.savefig(tmp, **options)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
 def _atomic_write(path, text):
     tmp = "%s.tmp.%d" % (path, os.getpid())
     with open(tmp, "w") as f:

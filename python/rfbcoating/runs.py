@@ -27,6 +27,23 @@ def run_version(options):
     return RUN_VERSION + ("+" + DIVIDED_VOIDAGE_VERSION if divided else "")
 
 
+def umf_cache_is_current(path, voidage):
+    """Whether the u_mf cache entry `path` (the umf_ramp.json of validation/rfb_umf_ramp.py) can be
+    used by a coupled driver with this voidage method: it reads, holds a finite umf_ramp, and was
+    measured by this solver version (its run_version, run_version(["--voidage", voidage])). Anything
+    else is measured again by the driver (cases/common/run_rfb_coupled.sh), as a missing entry is:
+    a cache that outlives the solver that made it gives runs a u_mf of another model."""
+    import json
+    import math
+    try:
+        with open(path) as f:
+            entry = json.load(f)
+        umf = float(entry["umf_ramp"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return False
+    return math.isfinite(umf) and entry.get("run_version") == run_version(["--voidage", voidage])
+
+
 def build_bin():
     """The folder of the executables to run: $RFB_BIN when set (ctest sets it to its own build's
     bin/), else the bin/ of the build that scripts/setup.sh [DIR] made last (.rfb-build-dir in the

@@ -152,5 +152,38 @@ class BadInput(unittest.TestCase):
             results.read(os.path.join(self.tmp.name, "no-such-folder"))
 
 
+class SaveFigure(unittest.TestCase):
+    """results.save_figure: a PNG written whole, or the last complete one left in place."""
+
+    def test_a_figure_is_written_as_a_png(self):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        with tempfile.TemporaryDirectory() as tmp:
+            fig, ax = plt.subplots()
+            ax.plot([0, 1], [1, 0])
+            results.save_figure(fig, os.path.join(tmp, "a.png"), dpi=50)
+            plt.close(fig)
+            with open(os.path.join(tmp, "a.png"), "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(os.listdir(tmp), ["a.png"])
+
+    def test_a_figure_that_fails_half_way_leaves_the_old_one_and_no_temporary(self):
+        class Failing:
+            def savefig(self, path, **options):
+                with open(path, "wb") as f:
+                    f.write(b"\x89PNG half")
+                raise RuntimeError("stopped")
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "a.png")
+            with open(path, "wb") as f:
+                f.write(b"the last complete figure")
+            with self.assertRaises(RuntimeError):
+                results.save_figure(Failing(), path)
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(), b"the last complete figure")
+            self.assertEqual(os.listdir(tmp), ["a.png"])
+
+
 if __name__ == "__main__":
     unittest.main()

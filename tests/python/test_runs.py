@@ -148,5 +148,33 @@ class RunVersion(unittest.TestCase):
         # a value "divided" of another option is not the voidage
         self.assertEqual(runs.run_version(["--run-dir", "divided"]), runs.RUN_VERSION)
 
+
+class UmfCache(unittest.TestCase):
+    """The drivers' check of a cached u_mf (run_rfb_coupled.sh calls umf_cache_is_current)."""
+
+    def entry(self, tmp, text):
+        path = os.path.join(tmp, "umf_ramp.json")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_only_a_finite_mean_of_this_solver_version_is_used(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            centre = '{"umf_ramp": 2.2641, "run_version": "%s"}' % runs.run_version([])
+            self.assertTrue(runs.umf_cache_is_current(self.entry(tmp, centre), "centre"))
+            # the divided voidage carries its own version: a centre stamp is not its
+            self.assertFalse(runs.umf_cache_is_current(self.entry(tmp, centre), "divided"))
+            divided = '{"umf_ramp": 2.1, "run_version": "%s"}' % runs.run_version(["--voidage", "divided"])
+            self.assertTrue(runs.umf_cache_is_current(self.entry(tmp, divided), "divided"))
+            for text in ('{"umf_ramp": 2.3379}',  # made before the caches were stamped
+                         '{"umf_ramp": 2.3379, "run_version": "issue7-4"}',
+                         '{"umf_ramp": NaN, "run_version": "%s"}' % runs.RUN_VERSION,
+                         '{"umf_ramp": null, "run_version": "%s"}' % runs.RUN_VERSION,
+                         '{"run_version": "%s"}' % runs.RUN_VERSION,
+                         '{"umf_ramp": 2.26, "run_version": "%s"' % runs.RUN_VERSION,  # cut short
+                         '[2.26]'):
+                self.assertFalse(runs.umf_cache_is_current(self.entry(tmp, text), "centre"), text)
+            self.assertFalse(runs.umf_cache_is_current(os.path.join(tmp, "missing.json"), "centre"))
+
 if __name__ == "__main__":
     unittest.main()

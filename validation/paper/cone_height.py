@@ -138,7 +138,7 @@ def main():
     data, spray_on = pr.coating(vessel)
     ax2.plot(data["time"] - spray_on, data["Cv"], "r--", label=f"{default_height * 1e3:g} mm, turning")
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv"); ax2.set_yscale("log"); ax2.legend(fontsize=8)
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/cone_height.png", dpi=120)
+    fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/cone_height.png", dpi=120)
     sys.exit(pr.write_result("cone_height", items, rows,
                              ["cone_height_m", "exact_mean_s", "paper_mean_s", "paper_median_s", "paper_over_period", "cv",
                               "never_coated", "share_in_zone", "inner_radius_p10_m"],

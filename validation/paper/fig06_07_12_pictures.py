@@ -88,8 +88,7 @@ def compose(result, rows, path, suptitle, cm_max):
             axes[i][j].set_axis_off()
     fig.suptitle(f"{suptitle} (C_m from 0 to {cm_max:.0f} DEM steps in the zone, viridis)")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
+    pr.save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 

@@ -90,7 +90,7 @@ def main():
     for axes, title in ((ax, "Fig. 8: RFB 40 G, 2.1 u_mf, reduced slice"), (ax2, "40 G, 1.8 u_mf (bed off the filter)")):
         axes.set_xlabel("C_m (DEM steps in the zone)"); axes.set_ylabel("normal quantile")
         axes.set_title(title); axes.legend(fontsize=8)
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig08.png", dpi=120)
+    fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/fig08.png", dpi=120)
     sys.exit(pr.write_result("fig08", items, rows, ["u0_over_umf", "time", "mean_cm", "std_cm", "cv", "never_coated", "r2"],
                              a.quick, sys.argv, {"40G-2.1umf": folder, "40G-1.8umf": lower}))
 

@@ -59,7 +59,7 @@ def main():
     ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)"); ax.set_yscale("log")
     ax.set_title("Fig. 9: RFB 10 G, reduced slice" + (f" ({len(seeds)} seeds)" if len(seeds) > 1 else "")); ax.legend()
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv^2 t (s)"); ax2.set_title("renewal check: tends to a constant")
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig09.png", dpi=120)
+    fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/fig09.png", dpi=120)
     sys.exit(pr.write_result("fig09", items, rows, ["u0_over_umf", "seed", "time", "cv", "never_coated"], a.quick,
                              sys.argv, {f"{m}umf" + (f"-seed{k}" if k > 1 else ""): f for (m, k), f in runs.items()}))
 

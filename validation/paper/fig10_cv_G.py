@@ -56,7 +56,7 @@ def main():
     ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)"); ax.set_yscale("log")
     ax.set_title("Fig. 10: RFB 1.8 u_mf, reduced slice" + (f" ({len(seeds)} seeds)" if len(seeds) > 1 else "")); ax.legend()
     ax2.set_xlabel("coating time (s)"); ax2.set_ylabel("Cv^2 t (s)"); ax2.set_title("renewal check")
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig10.png", dpi=120)
+    fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/fig10.png", dpi=120)
     sys.exit(pr.write_result("fig10", items, rows, ["G", "seed", "time", "cv", "never_coated"], a.quick, sys.argv,
                              {f"{G}G" + (f"-seed{k}" if k > 1 else ""): f for (G, k), f in runs.items()}))
 

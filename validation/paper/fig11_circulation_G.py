@@ -59,7 +59,7 @@ def main():
                          note=f"ratio ours/paper {np.mean(ten) / pr.PAPER_CIRCULATION['RFB 10 G']:.2f}; reported, not asserted"))
     ax.set_xlabel("G"); ax.set_ylabel("mean circulation time (s)"); ax.set_title("Fig. 11: RFB 1.8 u_mf, reduced slice")
     ax.axhline(pr.PAPER_CIRCULATION["RFB 10 G"], color="k", ls="--", lw=0.8, label="paper, 10 G: 0.68 s")
-    ax.legend(fontsize=8); fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/fig11.png", dpi=120)
+    ax.legend(fontsize=8); fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/fig11.png", dpi=120)
     sys.exit(pr.write_result("fig11", items, rows, ["G", "seed", "exact_mean_s", "paper_mean_s", "paper_median_s", "period_s",
                                                      "exact_over_period", "paper_over_period", "intervals"],
                              a.quick, sys.argv, {f"{G}G" + (f"-seed{k}" if k > 1 else ""): f for (G, k), f in runs.items()}))

@@ -67,7 +67,7 @@ def main():
     ax.set_yscale("log"); ax.set_xlabel("coating time (s)"); ax.set_ylabel("Cv of C_m (eq. 19)")
     ax.set_title(f"Fig. 13: FB against RFB, 1.8 u_mf ({variant})"); ax.legend()
     figure = "fig13_full" if a.full else "fig13"  # the whole vessel's result beside the slices'
-    fig.tight_layout(); fig.savefig(f"{pr.out_dir(a.quick)}/{figure}.png", dpi=120)
+    fig.tight_layout(); pr.save_figure(fig, f"{pr.out_dir(a.quick)}/{figure}.png", dpi=120)
     sys.exit(pr.write_result(figure, items, rows, ["bed", "time", "cv"], a.quick, sys.argv, {"FB": fb, "RFB": rfb}))
 
 

@@ -23,6 +23,8 @@ FIGURES = [
     ("fig13_full", "Fig. 13 on the whole vessel and the whole FB box (10 G, 1.8 u_mf, 2 ranks each)",
      "fig13_fb_against_rfb.py --full"),
     ("slice_against_full", "The whole vessel against the reduced slice (10 G, 1.8 u_mf): the headline case", "slice_against_full.py"),
+    ("slice_against_full_G20", "The whole vessel against the reduced slice at 20 G, 1.8 u_mf", "slice_against_full.py --G 20"),
+    ("slice_against_full_G40", "The whole vessel against the reduced slice at 40 G, 1.8 u_mf", "slice_against_full.py --G 40"),
     ("cone_height", "The spray cone's height against the circulation time (10 G, 1.8 u_mf)", "cone_height.py"),
 ]
 

@@ -26,6 +26,7 @@ from rfbcoating.bed_load import turning_load
 from rfbcoating.trends import falls  # noqa: F401 (the figure scripts' pr.falls)
 from rfbcoating.liggghts import read_dump
 from rfbcoating.openfoam import coupling_value, read_field
+from rfbcoating.results import save_figure  # noqa: F401 (the figure scripts' pr.save_figure)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
