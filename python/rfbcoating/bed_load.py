@@ -11,7 +11,7 @@ each particle adds m Omega_j^2 r_j / (2 pi r_j L):
 With Omega_j = omega this is the bed's weight in the centrifugal field, (1 - eps) rho_p omega^2
 (R^2 - r_i^2) / 2 for a uniform bed. The reduced slice's bed turns faster than the vessel (its
 gas enters with the slip wall's swirl and keeps its angular momentum as it moves inward: it
-runs ahead of the frame and drags the bed along); 0.2-0.3 m/s ahead at r = 5 cm raises the
+runs ahead of the frame and drags the bed along); 0.2-0.3 m/s ahead on average raises the
 load by 20-35 % (docs/verification-coupling.md).
 
 Used by cases/common/plot_coupled.py (summary.txt), validation/paper/paper_runs.py (the figures'

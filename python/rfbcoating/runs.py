@@ -38,10 +38,15 @@ def umf_cache_is_current(path, voidage):
     try:
         with open(path) as f:
             entry = json.load(f)
-        umf = float(entry["umf_ramp"])
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError):
         return False
-    return math.isfinite(umf) and entry.get("run_version") == run_version(["--voidage", voidage])
+    if not isinstance(entry, dict):
+        return False
+    # a number, as the driver's reader takes it (not a string, not a boolean)
+    umf = entry.get("umf_ramp")
+    if isinstance(umf, bool) or not isinstance(umf, (int, float)) or not math.isfinite(umf):
+        return False
+    return entry.get("run_version") == run_version(["--voidage", voidage])
 
 
 def build_bin():

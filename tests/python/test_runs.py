@@ -171,6 +171,8 @@ class UmfCache(unittest.TestCase):
                          '{"umf_ramp": NaN, "run_version": "%s"}' % runs.RUN_VERSION,
                          '{"umf_ramp": null, "run_version": "%s"}' % runs.RUN_VERSION,
                          '{"run_version": "%s"}' % runs.RUN_VERSION,
+                         '{"umf_ramp": "2.26", "run_version": "%s"}' % runs.RUN_VERSION,  # not a number
+                         '{"umf_ramp": true, "run_version": "%s"}' % runs.RUN_VERSION,
                          '{"umf_ramp": 2.26, "run_version": "%s"' % runs.RUN_VERSION,  # cut short
                          '[2.26]'):
                 self.assertFalse(runs.umf_cache_is_current(self.entry(tmp, text), "centre"), text)

@@ -1,17 +1,19 @@
 #!/usr/bin/python3
 """The paper's whole RFB (cases/rfb-paper: 30000 particles, depth 51 mm, front and back covers)
 against the reduced periodic slice the figures use (cases/rfb-reduced: 3529 particles, 6 mm),
-both at 1.8 u_mf, 5 s of coating, at 10 G (--G 20 and 40 the same): what the slice changes. The
-whole vessel at 10 G is also the paper's headline case, so its operating point is asserted as in
-Fig. 10 (drop 0.9-1.3x the weight at the vessel's rate, under 1 % of the particles within 5 mm of
-the filter, bubble cells in the bed region), at every G. Reported beside each other: the share of the bed in the spray zone, Cv(t)
-and never coated, both circulation-time estimators, the drop, the bed's turning lead; and
-rfb-compare's report of the two results folders (validation/results/paper/slice_against_full/;
+both at 1.8 u_mf, 5 s of coating, at 10 G or (--G) 20 or 40 G: what the slice changes. The whole
+vessel at 10 G is also the paper's headline case; at every G the whole vessel's operating point is
+asserted as in Fig. 10 (drop 0.9-1.3x the weight at the vessel's rate, under 1 % of the particles
+within 5 mm of the filter, bubble cells in the bed region). Reported beside each other: the share
+of the bed in the spray zone, Cv(t) and never coated, both circulation-time estimators, the drop
+against the load of the bed as it turns and the bed's mean lead over the vessel; and rfb-compare's
+report of the two results folders (validation/results/paper/slice_against_full/;
 at 20 and 40 G the result is slice_against_full_G20, _G40). The slice runs are Fig. 10's seed-1
 runs (the same folders).
 
-Cost: the whole vessel is about 276 s per simulated second on 2 ranks here, plus a 2 s spin-up
-(about 8 min); run it in pieces with --piece-minutes (each call continues from the last checkpoint).
+Cost: the whole vessel took 194-258 s per simulated second on 2 ranks here (10-40 G, 2026-12-24/25),
+plus a 2 s spin-up (about 5 min); run it in pieces with --piece-minutes (each call continues from
+the last checkpoint).
 
   validation/paper/slice_against_full.py [--quick] [--G 10|20|40] [--end 5.3] [--np 2] [--piece-minutes M]"""
 import json
@@ -62,8 +64,8 @@ def main():
     items = [
         pr.item(f"whole vessel {G} G, 1.8 u_mf: bed drop / weight (t >= 0.5 s) in 0.9-1.3", f"{op['drop_over_weight']:.3f}",
                 0.9 <= op["drop_over_weight"] <= 1.3, note=f"slice {s['op']['drop_over_weight']:.3f}"),
-        pr.item(f"whole vessel {G} G: drop / load of the bed as it turns, and the bed's lead over the vessel at r = 5 cm "
-                "(whole / slice)",
+        pr.item(f"whole vessel {G} G: drop / load of the bed as it turns, and the bed's mean lead over the vessel (its "
+                "particles' mean tangential velocity relative to it; whole / slice)",
                 f"{op['drop_over_turning_load']:.3f} / {s['op']['drop_over_turning_load']:.3f}; "
                 f"{op['lead']:+.3f} / {s['op']['lead']:+.3f} m/s", True, note="reported"),
         pr.item(f"whole vessel {G} G: particles within 5 mm of the filter below 1 % at every dump",
