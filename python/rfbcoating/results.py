@@ -76,8 +76,10 @@ class Results:
 def save_figure(fig, path, **options):
     """fig.savefig(path, **options), written whole: into a temporary beside it (the same extension,
     so that matplotlib picks the same format), then renamed. A figure stopped half-way leaves the
-    last complete one, never a truncated PNG."""
+    last complete one, never a truncated PNG. The path needs an extension (it names the format)."""
     stem, ext = os.path.splitext(path)
+    if not ext:
+        raise ValueError(f"save_figure: {path} has no extension (.png, .pdf, ...) to name its format")
     tmp = "%s.tmp.%d%s" % (stem, os.getpid(), ext)
     try:
         fig.savefig(tmp, **options)

@@ -184,6 +184,15 @@ class SaveFigure(unittest.TestCase):
                 self.assertEqual(f.read(), b"the last complete figure")
             self.assertEqual(os.listdir(tmp), ["a.png"])
 
+    def test_a_path_without_an_extension_is_refused_before_anything_is_written(self):
+        class Unused:
+            def savefig(self, path, **options):
+                raise AssertionError("savefig called")
+        with tempfile.TemporaryDirectory() as tmp:
+            with self.assertRaisesRegex(ValueError, "no extension"):
+                results.save_figure(Unused(), os.path.join(tmp, "figure"))
+            self.assertEqual(os.listdir(tmp), [])
+
 
 if __name__ == "__main__":
     unittest.main()
