@@ -20,7 +20,12 @@ Quantities (coating from 0.3 s, the run to --end, default 1.8 s):
 Cost: cfdDemFoam's CPU time (its ExecutionTime; on 2 ranks the master's times 2), in one run of this
 script (two runs at a time on the 2 cores; CPU time is what such sharing disturbs least).
 
-Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table,
+The fast preset's candidates (PRESET_CANDIDATES: the paper's point and the numerics points cheaper
+than it) are run from all three beds too, and the presets are chosen from the errors of their mean
+quantities (presets()): one run's Cv wanders by more than the floor.
+
+Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table and the
+candidates' table,
 work_precision.json with the command, commit, date and run version, wp_<quantity>.png: cost
 against error with the Pareto front marked).
 Runs are reused when done (results/ and summary.txt of the run folder, same options and
@@ -77,6 +82,14 @@ POINTS = {
     "np2": ["--np", "2"],
     "soft-kn500-steps6-radial8": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6", "--radial-cells", "8"],
     "soft-kn500-steps6": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "6"],
+    # the neighbour skin: the lists are rebuilt on simulated time, so a longer DEM step has fewer steps
+    # between builds and a larger skin pays there (docs/work-precision.md, the neighbour builds)
+    "skin1mm": ["--skin", "0.001"],
+    "soft-kn300-skin1mm": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "2", "--skin", "0.001"],
+    # the softer springs with the gas solved less often (a CFD step of 2.4e-4 and 3.7e-4 s)
+    "soft-kn300-steps4": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "4"],
+    "soft-kn300-steps4-skin1mm": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "4", "--skin", "0.001"],
+    "soft-kn300-steps6-skin1mm": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "6", "--skin", "0.001"],
     "flux": ["--coating", "flux"],
     "shadow": ["--coating", "shadow"],
     "lab": ["--frame", "lab"],
@@ -167,17 +180,26 @@ def errors(q, ref):
     return out
 
 
+def mean_quantities(qs):
+    """The quantities of several runs of the same settings, averaged: Cv(t) and the radial profile
+    on the first run's times and radii (up to the shortest run), the scalars as their mean."""
+    t = qs[0]["cv_series"][0]
+    t = t[t <= min(q["cv_series"][0][-1] for q in qs)]
+    r = qs[0]["profile"][0]
+    mean = {"cv_series": (t, np.array([np.interp(t, *q["cv_series"]) for q in qs]).mean(axis=0)),
+            "profile": (r, np.array([np.interp(r, *q["profile"]) for q in qs]).mean(axis=0))}
+    for k in ("circ_paper", "circ_exact", "drop", "inner_radius"):
+        mean[k] = float(np.mean([q[k] for q in qs]))
+    return mean
+
+
 def reference(qs):
     """The mean of the reference runs, and the noise floor of each quantity (sample standard
     deviation of the single runs' errors against that mean, with n/(n-1) for the mean they are in)."""
-    t = qs[0]["cv_series"][0]
-    t = t[t <= min(q["cv_series"][0][-1] for q in qs)]
-    cvs = np.array([np.interp(t, *q["cv_series"]) for q in qs])
-    r = qs[0]["profile"][0]
-    phis = np.array([np.interp(r, *q["profile"]) for q in qs])
-    ref = {"cv_t": t, "cv": cvs.mean(axis=0), "r": r, "phi": phis.mean(axis=0)}
+    mean = mean_quantities(qs)
+    ref = {"cv_t": mean["cv_series"][0], "cv": mean["cv_series"][1], "r": mean["profile"][0], "phi": mean["profile"][1]}
     for k in ("circ_paper", "circ_exact", "drop", "inner_radius"):
-        ref[k] = float(np.mean([q[k] for q in qs]))
+        ref[k] = mean[k]
     n = len(qs)
     floor = {}
     if n > 1:
@@ -204,9 +226,24 @@ def failure_reason(name, seed, base):
     return "no log"
 
 
-def write_table(rows, floor, ref, path):
+def write_table(rows, floor, ref, path, candidates=()):
     """The study as a Markdown table (docs/work-precision.md shows it): errors in per cent, bold
-    when below the noise floor (not distinguishable from the reference)."""
+    when below the noise floor (not distinguishable from the reference); then the table of the
+    preset candidates over three beds, when there are any."""
+    lines = table_lines(rows, floor)
+    lines += ["", f"Reference values: circulation time {ref['circ_paper']:.3f} s (paper's estimator) / "
+              f"{ref['circ_exact']:.3f} s (exact), bed drop {ref['drop']:.0f} Pa, inner radius "
+              f"{1000 * ref['inner_radius']:.1f} mm, Cv {ref['cv'][-1]:.3f} at the end of the coating."]
+    if candidates:
+        lines += ["", "The fast preset's candidates over the three beds of the reference: the errors of their mean "
+                  "quantities, the mean CPU time, the speed against the paper point's mean.", ""]
+        lines += table_lines(candidates, floor)
+    with open(path + ".tmp", "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(path + ".tmp", path)
+
+
+def table_lines(rows, floor):
     head = "| point | options | CPU s | speed vs paper | " + " | ".join(QUANTITIES) + " |"
     lines = [head, "|" + "---|" * (4 + len(QUANTITIES))]
     for r in rows:
@@ -221,12 +258,40 @@ def write_table(rows, floor, ref, path):
                      + " | ".join(cells) + " |")
     if floor:
         lines.append("| noise floor (3 seeds) | | | | " + " | ".join("%.1f" % (100 * floor[k]) for k in QUANTITIES) + " |")
-    lines += ["", f"Reference values: circulation time {ref['circ_paper']:.3f} s (paper's estimator) / "
-              f"{ref['circ_exact']:.3f} s (exact), bed drop {ref['drop']:.0f} Pa, inner radius "
-              f"{1000 * ref['inner_radius']:.1f} mm, Cv {ref['cv'][-1]:.3f} at the end of the coating."]
-    with open(path + ".tmp", "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(path + ".tmp", path)
+    return lines
+
+
+def candidate_rows(done, seeds, ref, floor, base):
+    """The PRESET_CANDIDATES run from every bed: the errors of their mean quantities (mean_quantities)
+    against the reference, their mean CPU time, their speed against the paper point's mean. A point
+    with a failed run gets a failed row naming the bed and the reason; a study on one bed (--quick)
+    has no rows."""
+    runs_of = {}
+    for (name, options, seed), folder in done:
+        if name in PRESET_CANDIDATES:
+            runs_of.setdefault(name, (options, {}))[1][seed] = folder
+    rows = []
+    for name, (options, folders) in runs_of.items():
+        if len(seeds) < 2:
+            continue
+        lost = [s for s in seeds if folders.get(s) is None]
+        if lost:
+            rows.append({"point": name, "options": " ".join(options), "seeds": len(seeds), "failed": True,
+                         "reason": "; ".join(f"bed {s}: {failure_reason(name, s, base)}" for s in lost)})
+            continue
+        fs = [folders[s] for s in seeds]
+        row = {"point": name, "options": " ".join(options), "seeds": len(seeds), "failed": False,
+               "cpu_s": float(np.mean([cost(f, options)[0] for f in fs]))}
+        row.update(errors(mean_quantities([quantities(f) for f in fs]), ref))
+        rows.append(row)
+    paper_cost = next((r["cpu_s"] for r in rows if r["point"] == "paper" and not r["failed"]), math.nan)
+    for r in rows:
+        if r["failed"]:
+            continue
+        r["speedup_vs_paper"] = paper_cost / r["cpu_s"] if r["cpu_s"] else math.nan
+        for k in QUANTITIES:
+            r[k + "_vs_floor"] = r[k] / floor[k] if floor.get(k) else math.nan
+    return rows
 
 
 def pareto(points):
@@ -240,17 +305,26 @@ def pareto(points):
 
 FAST_FLOORS = 2.0  # fast: Cv and the exact circulation time within this many noise floors (see presets())
 
+# The candidates of the fast preset, and the paper's point they are measured against, run from all
+# three beds of the reference: a single run's Cv wanders by more than the floor between runs that
+# differ only in rounding (2026-12-25: the paper's settings 2.8 % from the reference, the same with a
+# 1 mm neighbour skin 4.4 %, on 2 ranks 2.5 %), so a choice among points a floor or two apart needs
+# the mean over beds. The numerics points cheaper than the paper's in the single-bed study.
+PRESET_CANDIDATES = ("paper", "dt3e-5", "soft-kn1250", "soft-kn500", "soft-kn300", "steps20", "steps50",
+                     "soft-kn500-steps6", "skin1mm", "soft-kn300-skin1mm", "soft-kn300-steps4",
+                     "soft-kn300-steps4-skin1mm", "soft-kn300-steps6-skin1mm")
+
 
 def presets(ok, floor, paper_cost, ref_costs):
-    """The presets of the case drivers (--preset, cases/common/driver_lib.sh) from the study:
+    """The presets of the case drivers (--preset, cases/common/driver_lib.sh) from the study's rows
+    `ok` (the PRESET_CANDIDATES over three beds, or the single-bed points where those are not run):
     accurate = the reference; paper = the paper's settings; fast = the cheapest point of the numerics
-    (not MODEL_CHOICES) whose Cv(t) and exact circulation time are within FAST_FLOORS noise floors of
-    the reference. Within one floor (the issue's rule) no point is, on both (a single seed per point
-    cannot resolve errors below about two floors). When no point is within FAST_FLOORS floors either
-    (the paper's settings themselves are not: since 2026-12-20 the centre voidage on the cases' grid
-    puts Cv 4 floors from the reference), fast is the cheapest point that is cheaper than the paper's
-    and no further from the reference than the paper's point plus one floor, on both: the paper's
-    answer for less. The issue's target, 3x cheaper than paper, is reported as measured."""
+    (not MODEL_CHOICES), cheaper than the paper's, whose Cv(t) and exact circulation time are within
+    FAST_FLOORS noise floors of the reference. When no point is (the paper's settings themselves are
+    not: the centre voidage on the cases' grid puts Cv 2-4 floors from the reference), fast is the
+    cheapest point that is cheaper than the paper's and no further from the reference than the
+    paper's point plus one floor, on both: the paper's answer for less. The issue's target, 3x
+    cheaper than paper, is reported as measured."""
     def entry(r):
         return {"point": r["point"], "options": r["options"], "cpu_s": r["cpu_s"], "speedup_vs_paper": r["speedup_vs_paper"],
                 "errors": {k: r[k] for k in QUANTITIES}, "errors_in_floors": {k: r[k] / floor[k] for k in QUANTITIES if floor.get(k)}}
@@ -258,12 +332,14 @@ def presets(ok, floor, paper_cost, ref_costs):
         return {"rule_fast": "no noise floor with one reference seed", "fast": None, "paper": None, "accurate": None,
                 "fast_target_3x_met": False}
     numerics = [r for r in ok if r["point"] not in MODEL_CHOICES]
-    near = [r for r in numerics if r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
     paper = next((r for r in ok if r["point"] == "paper"), None)
-    rule = f"cheapest with cv and circ_exact within {FAST_FLOORS:g} noise floors of the reference"
+    # fast is cheaper than the paper's settings, or it is no preset of that name (the 2026-12-25 study's
+    # one point within two floors, 5 DEM steps per CFD step, costs 1.25 times the paper's)
+    cheaper = [r for r in numerics if r["point"] != "paper" and (paper is None or r["cpu_s"] < paper["cpu_s"])]
+    near = [r for r in cheaper if r["cv"] <= FAST_FLOORS * floor["cv"] and r["circ_exact"] <= FAST_FLOORS * floor["circ_exact"]]
+    rule = f"cheapest cheaper than paper with cv and circ_exact within {FAST_FLOORS:g} noise floors of the reference"
     if not near and paper:
-        near = [r for r in numerics if r["point"] != "paper" and r["cpu_s"] < paper["cpu_s"]
-                and all(r[k] <= paper[k] + floor[k] for k in ("cv", "circ_exact"))]
+        near = [r for r in cheaper if all(r[k] <= paper[k] + floor[k] for k in ("cv", "circ_exact"))]
         rule = (f"no point within {FAST_FLOORS:g} noise floors of the reference (the paper's settings neither): the cheapest "
                 "cheaper than paper with cv and circ_exact at most one noise floor above the paper point's")
     fast = min(near, key=lambda r: r["cpu_s"]) if near else None
@@ -274,8 +350,11 @@ def presets(ok, floor, paper_cost, ref_costs):
             "fast_target_3x_met": bool(fast and fast["speedup_vs_paper"] >= 3.0)}
 
 
-def plot(quantity, rows, floor, paper_cost, out):
+def plot(quantity, rows, floor, paper_cost, out, means=()):
     fig, ax = plt.subplots(figsize=(7, 4.6))
+    if means:
+        ax.scatter([r["cpu_s"] for r in means], [max(r[quantity], 1e-6) for r in means], facecolors="none",
+                   edgecolors="tab:green", marker="s", s=36, zorder=2, label="preset candidates, mean of 3 beds")
     pts = [(r["cpu_s"], max(r[quantity], 1e-6)) for r in rows]
     front = set(pareto([(c, e) for c, e in pts]))
     for i, (r, (c, e)) in enumerate(zip(rows, pts)):
@@ -317,6 +396,8 @@ def main():
     for s in seeds:
         bed(s)
     jobs = [("reference", REFERENCE, s) for s in seeds] + [(n, POINTS[n], 1) for n in names]
+    # the fast preset's candidates from the reference's other beds too, after the single-bed points
+    jobs += [(n, POINTS[n], s) for n in names if n in PRESET_CANDIDATES for s in seeds[1:]]
     # A run on several ranks goes alone, after the others: MPI ranks wait by spinning, and one
     # sharing the 2 cores with another run measured many times slower, not a cost of its settings.
     serial = [j for j in jobs if "--np" not in j[1]]
@@ -330,6 +411,8 @@ def main():
     ref, floor = reference([quantities(f) for f in refs])
     rows = []
     for (name, options, seed), folder in done:
+        if seed != 1 and name != "reference":
+            continue  # a candidate's other beds: candidate_rows
         if name == "reference" or folder is None:
             if folder is None:
                 rows.append({"point": name, "options": " ".join(options), "failed": True,
@@ -346,6 +429,8 @@ def main():
         r["speedup_vs_paper"] = paper_cost / r["cpu_s"] if r["cpu_s"] else math.nan
         for k in QUANTITIES:
             r[k + "_vs_floor"] = r[k] / floor[k] if k in floor and floor[k] > 0 else math.nan
+    candidates = candidate_rows(done, seeds, ref, floor, base)
+    measured = [r for r in candidates if not r["failed"]]
     out = os.path.join(ROOT, "validation", "run", "work-precision-quick") if a.quick else \
         os.path.join(ROOT, "validation", "results", "work_precision")
     os.makedirs(out, exist_ok=True)
@@ -358,8 +443,8 @@ def main():
     os.replace(os.path.join(out, "work_precision.csv.tmp"), os.path.join(out, "work_precision.csv"))
     for k in QUANTITIES:
         if ok:
-            plot(k, ok, floor, paper_cost, out)
-    write_table(rows, floor, ref, os.path.join(out, "work_precision.md"))
+            plot(k, ok, floor, paper_cost, out, measured)
+    write_table(rows, floor, ref, os.path.join(out, "work_precision.md"), candidates)
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
                "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION, "divided_voidage_version": runs.DIVIDED_VOIDAGE_VERSION,
                "end_s": end,
@@ -368,7 +453,14 @@ def main():
                              "cv_at_end": float(ref["cv"][-1])},
                "noise_floor": floor, "paper_cpu_s": paper_cost,
                "fronts": {k: [ok[i]["point"] for i in pareto([(r["cpu_s"], r[k]) for r in ok])] for k in QUANTITIES}}
-    summary["presets"] = presets(ok, floor, paper_cost, ref_costs)
+    summary["candidates_3_beds"] = [{k: r[k] for k in ["point", "options", "seeds", "failed"]
+                                     + (["reason"] if r["failed"] else ["cpu_s", "speedup_vs_paper"] + QUANTITIES)}
+                                    for r in candidates]
+    # the presets from the candidates' means where they ran (the paper's among them), else from seed 1
+    chosen_from = measured if any(r["point"] == "paper" for r in measured) else ok
+    chosen_paper_cost = next((r["cpu_s"] for r in chosen_from if r["point"] == "paper"), paper_cost)
+    summary["presets"] = presets(chosen_from, floor, chosen_paper_cost, ref_costs)
+    summary["presets"]["chosen_from"] = "candidates_3_beds" if chosen_from is measured else "points (seed 1)"
     with open(os.path.join(out, "work_precision.json.tmp"), "w") as f:
         json.dump(summary, f, indent=1)
     os.replace(os.path.join(out, "work_precision.json.tmp"), os.path.join(out, "work_precision.json"))
@@ -383,6 +475,12 @@ def main():
             cells.append("%12s" % (("<floor " if below else "") + "%.3g" % r[k]))
         print("%-28s %8.1f %7.2f " % (r["point"], r["cpu_s"], r["speedup_vs_paper"]) + " ".join(cells))
     print("%-28s %8s %7s " % ("noise floor", "", "") + " ".join("%12.3g" % floor.get(k, math.nan) for k in QUANTITIES))
+    for r in candidates:
+        if r["failed"]:
+            print("%-28s failed: %s" % (r["point"] + " (3 beds)", r["reason"]))
+            continue
+        print("%-28s %8.1f %7.2f " % (r["point"] + " (3 beds)", r["cpu_s"], r["speedup_vs_paper"])
+              + " ".join("%12.3g" % r[k] for k in QUANTITIES))
     fast = summary["presets"]["fast"]
     print(f"work_precision: preset fast = {fast['point'] if fast else 'none'}"
           + (f" ({fast['options']}): {fast['speedup_vs_paper']:.2f}x cheaper than paper" if fast else "")

@@ -23,13 +23,17 @@ integer() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || die "$1 expects a positive integer, g
 
 # The DEM numerics options of both coupled drivers: dem_numerics_usage prints their help,
 # dem_numerics_option OPTION VALUE takes one, dem_numerics_finish (after the parse) checks them
-# and sets dt (s), kn (N/m) and guardsWarnOnly (0|1) for the case files.
-demDt="" kn="" guards=stop
+# and sets dt (s), kn (N/m), skinOverride (m, 0: the case's own skin) and guardsWarnOnly (0|1) for
+# the case files.
+demDt="" kn="" skin="" guards=stop
 dem_numerics_usage() {
     cat <<USAGE
   --dem-dt DT        DEM time step in s (default: the paper's 1.5e-5, cases/common/paper_dem.in)
   --kn K             normal spring stiffness in N/m at the same restitution (default: the paper's
                      5000); the bed the run starts from was settled with the paper's
+  --skin S          neighbour skin in m (default: the case's own, 0.5 mm; 1 mm in the RFB's lab
+                     frame): numerics only, the lists are rebuilt before a pair can touch unseen
+                     (docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds)
   --guards stop|warn fix stability/guard (time step against T_d, overlaps): stop a run past its
                      limits (default), or only warn (validation/stability_map.py maps what happens)
 USAGE
@@ -38,12 +42,15 @@ dem_numerics_option() {
     case "$1" in
         --dem-dt) demDt="$2" ;;
         --kn) kn="$2" ;;
+        --skin) skin="$2" ;;
         --guards) guards="$2" ;;
     esac
 }
 dem_numerics_finish() {
     [[ -n "$demDt" ]] && positive --dem-dt "$demDt"
     [[ -n "$kn" ]] && positive --kn "$kn"
+    [[ -n "$skin" ]] && positive --skin "$skin"
+    skinOverride="${skin:-0}"
     [[ "$guards" == stop || "$guards" == warn ]] || die "--guards must be stop or warn, got '$guards'"
     dt=$("$PYTHON" -c "from rfbcoating import params as p; print(repr(p.read()['dt']))")
     [[ -n "$demDt" ]] && dt="$demDt"

@@ -86,7 +86,7 @@ while [[ $# -gt 0 ]]; do
         --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
-        --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
+        --dem-dt|--kn|--skin|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
         --preset) need "$@"; shift 2 ;;  # applied by preset_defaults
         --ramp) need "$@"; ramp="$2"; shift 2 ;;
         --restart) need "$@"; restart="$2"; shift 2 ;;
@@ -224,7 +224,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|g; s|@MULTIPLE@|$multiple|; s|@DT@|$dt|; s|@NSTEPS@|$steps|; s|@HEIGHT@|$height|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@BEDHEIGHT@|$bedHeight|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@DUMPEVERY@|$dumpEvery|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@RAMP@|$ramp|" \
-        -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|; s|@KN@|$kn|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
+        -e "s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|; s|@KN@|$kn|; s|@SKIN@|$skinOverride|; s|@GUARDSWARNONLY@|$guardsWarnOnly|" "$1"
 }
 settledDump="$(dirname "$restart")/bed_settled.dump"
 [[ -f "$settledDump" ]] || die "$settledDump (the settled bed's particles) not found next to the restart"

@@ -125,7 +125,7 @@ while [[ $# -gt 0 ]]; do
         --voidage-smoothing) need "$@"; smoothing="$2"; shift 2 ;;
         --fluid-velocity) need "$@"; fluidVelocity="$2"; shift 2 ;;
         --steps) need "$@"; steps="$2"; shift 2 ;;
-        --dem-dt|--kn|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
+        --dem-dt|--kn|--skin|--guards) need "$@"; dem_numerics_option "$1" "$2"; shift 2 ;;
         --preset) need "$@"; shift 2 ;;  # applied by preset_defaults
         --radial-cells) need "$@"; radialCells="$2"; shift 2 ;;
         --tangential-cells) need "$@"; tangentialCells="$2"; shift 2 ;;
@@ -284,7 +284,7 @@ fill() {  # fill FILE: replace the @NAME@ placeholders
         -e "s|@U0@|$u0|; s|@MULTIPLE@|$multiple|; s|@UMF@|$umf|; s|@G@|$G|; s|@DT@|$dt|; s|@NSTEPS@|$steps|" \
         -e "s|@RESTART@|$restart|; s|@COMMON@|$COMMON|; s|@PERIODIC@|$periodic|; s|@DEPTH@|$depth|" \
         -e "s|@FILTER@|$filter|; s|@CONEHEIGHT@|$coneHeight|; s|@HALFANGLE@|$halfAngle|; s|@COATSTART@|$coatStart|; s|@SPRAYON@|$sprayOn|; s|@CLOCKORIGIN@|$clockOrigin|; s|@SWIRL@|$swirl|; s|@FILTERATREST@|$filterAtRest|; s|@FILTERMESH@|$filterMesh|; s|@PROGRESS@|0.01|; s|@END@|$end|; s|@WRITE@|$write|; s|@NP@|$np|" \
-        -e "s|@KN@|$kn|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@LABWALLS@|$labWalls|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
+        -e "s|@KN@|$kn|; s|@SKIN@|$skinOverride|; s|@DRAG@|$drag|; s|@GUARDSWARNONLY@|$guardsWarnOnly|; s|@COATINGMODEL@|$coatingModel|; s|@SPRAYZONETURNS@|$sprayZoneTurns|; s|@VESSELMESH@|$vesselMesh|; s|@LABWALLS@|$labWalls|; s|@HELDFORCEAXIAL@|$heldForceAxial|" "$1"
 }
 make_case() {  # make_case DIR: the case files of these options in DIR (no mesh)
     cp -r "$COMMON/rfb_cfd/"{0,constant,system,DEM} "$1/"

@@ -2,8 +2,9 @@
 """validation/work_precision.py's choice of the presets and its table, on hand-made study rows:
 fast is the cheapest point of the numerics within two noise floors of the reference; when none
 is, the cheapest point cheaper than the paper's whose Cv and exact circulation time are at most
-one floor further from the reference than the paper point's; model choices never; a failed point
-gets a row of the table's width."""
+one floor further from the reference than the paper point's; never a point dearer than the paper's
+nor a model choice; a failed point gets a row of the table's width; the mean of several runs (the
+reference's and the candidates' over three beds)."""
 import importlib.util
 import os
 import tempfile
@@ -42,9 +43,41 @@ class Presets(unittest.TestCase):
         self.assertIn("one noise floor above the paper point's", p["rule_fast"])
         self.assertFalse(p["fast_target_3x_met"])
 
+    def test_a_point_dearer_than_the_paper_is_never_fast(self):
+        # within two floors, but dearer: the paper's answer for less is chosen instead
+        rows = [point("paper", 100, 0.10, 0.01), point("dear_and_near", 125, 0.03, 0.01), point("cheap", 60, 0.105, 0.02)]
+        p = wp.presets(rows, FLOOR, 100.0, [400.0])
+        self.assertEqual(p["fast"]["point"], "cheap")
+        self.assertLess(p["fast"]["cpu_s"], 100)
+
     def test_no_floor_no_fast(self):
         p = wp.presets([point("paper", 100, 0.1, 0.01)], {}, 100.0, [400.0])
         self.assertIsNone(p["fast"])
+
+
+class MeanQuantities(unittest.TestCase):
+    def run_q(self, samples, cv, circ, phi):
+        t = 0.1 * np.arange(samples)  # the runs' output times, the shorter run's a prefix
+        r = np.array([0.04, 0.05, 0.06])
+        return {"cv_series": (t, np.full_like(t, cv)), "profile": (r, np.full(3, phi)), "circ_paper": circ,
+                "circ_exact": circ, "drop": 1000.0 * circ, "inner_radius": 0.04}
+
+    def test_the_mean_of_runs_up_to_the_shortest(self):
+        m = wp.mean_quantities([self.run_q(16, 0.6, 0.1, 0.5), self.run_q(13, 0.8, 0.2, 0.3)])
+        t, cv = m["cv_series"]
+        self.assertEqual(len(t), 13)
+        np.testing.assert_allclose(cv, 0.7)
+        np.testing.assert_allclose(m["profile"][1], 0.4)
+        self.assertAlmostEqual(m["circ_exact"], 0.15)
+        self.assertAlmostEqual(m["drop"], 150.0)
+
+    def test_the_reference_is_the_mean_and_its_floor_the_spread(self):
+        qs = [self.run_q(16, 0.6, 0.1, 0.5), self.run_q(16, 0.8, 0.1, 0.5)]
+        ref, floor = wp.reference(qs)
+        np.testing.assert_allclose(ref["cv"], 0.7)
+        # each run 1/7 from the mean; RMS over the runs times n/(n-1) = 2 under the root
+        self.assertAlmostEqual(floor["cv"], (0.1 / 0.7) * np.sqrt(2.0))
+        self.assertAlmostEqual(floor["circ_exact"], 0.0)
 
 
 class Table(unittest.TestCase):

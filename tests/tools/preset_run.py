@@ -4,7 +4,7 @@ point (validation/results/work_precision/work_precision.json, presets.fast.optio
 (couplingProperties, the mesh), so that the driver's preset cannot drift from what the study
 chose, and the study's measured speed and errors into summary.txt; an explicit option wins over
 the preset (`--preset accurate --steps 7`: the reference's 24 radial cells and divided, smoothed
-voidage, but 7 steps). Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
+voidage, but 7 steps; `--skin` reaches LIGGGHTS' neighbor command). Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
 import json
 import os
 import re
@@ -30,7 +30,8 @@ def entry(case, name):
 
 # what each option of a study point writes into constant/couplingProperties
 ENTRIES = {"--dem-dt": "demTimeStep", "--steps": "demStepsPerCfdStep", "--voidage": "voidageMethod",
-           "--voidage-smoothing": "voidageSmoothingLength", "--kn": "knOverride"}
+           "--voidage-smoothing": "voidageSmoothingLength", "--kn": "knOverride",
+           "--skin": "skinOverride"}
 
 
 def same(a, b):
@@ -77,12 +78,20 @@ def main():
         if "preset fast" not in summary or speed not in summary:
             failures.append(f"summary.txt does not report the fast preset's measured '{speed}':\n{summary[-600:]}")
         accurate = os.path.join(work, "accurate")
-        run(common + ["--preset", "accurate", "--steps", "7", "--run-dir", accurate], os.path.join(work, "log.accurate"))
+        run(common + ["--preset", "accurate", "--steps", "7", "--skin", "0.0012", "--run-dir", accurate], os.path.join(work, "log.accurate"))
         # the reference's options, the coupling interval replaced by the explicit --steps 7
         words = study["presets"]["accurate"]["options"].split()
         pairs = dict(zip(words[::2], words[1::2]))
         pairs["--steps"] = "7"
         failures += check_point(accurate, " ".join(f"{k} {v}" for k, v in pairs.items()), "--preset accurate --steps 7")
+        # --skin reaches LIGGGHTS' neighbor command (the walls' file keeps its own default otherwise)
+        fast_words = (chosen or {}).get("options", "").split()
+        fast_skin = dict(zip(fast_words[::2], fast_words[1::2])).get("--skin", "0.0005")
+        for case, skin in ((accurate, "0.0012"), (fast, fast_skin)):
+            # cfdDemFoam hands the value over at full precision (0.0012 as 0.0011999999999999999)
+            printed = re.findall(r"^neighbour skin: (\S+) m$", open(os.path.join(case, "log.liggghts"), errors="replace").read(), re.M)
+            if not printed or abs(float(printed[-1]) - float(skin)) > 1e-12 * float(skin):
+                failures.append(f"{os.path.basename(case)}: log.liggghts prints the neighbour skin {printed or 'nowhere'}, not {skin} m")
     for f in failures:
         print("FAIL: " + f)
     print(f"preset_run: {'ok' if not failures else str(len(failures)) + ' failures'}")
