@@ -68,8 +68,8 @@ dem_numerics_finish() {
 preset=paper
 PRESETS_USAGE="  --preset fast|paper|accurate  numerics from the work-precision study (default paper; docs/work-precision.md):
                      paper: Table 2 (DEM step 1.5e-5 s, 10 DEM steps per CFD step, 12 radial cells,
-                       centre voidage); fast: softer springs k_n 300 N/m at the same restitution,
-                       DEM step 6.12e-5 s (the paper's dt / T_d), 2 DEM steps per CFD step;
+                       centre voidage); fast: softer springs k_n 500 N/m at the same restitution,
+                       DEM step 4.74e-5 s (the paper's dt / T_d), 3 DEM steps per CFD step;
                        accurate: DEM step 7.5e-6 s, 5 steps per CFD step, 24 radial cells, divided
                        voidage smoothed over 2 mm; explicit options override the preset's"
 preset_defaults() {
@@ -77,7 +77,7 @@ preset_defaults() {
     for arg in "$@"; do [[ "$prev" == --preset ]] && preset="$arg"; prev="$arg"; done
     case "$preset" in
         paper) ;;
-        fast) kn=300 demDt=6.12e-05 steps=2 ;;
+        fast) kn=500 demDt=4.74e-05 steps=3 ;;
         accurate) demDt=7.5e-06 steps=5 radialCells=24 voidage=divided smoothing=0.002 ;;
         *) die "--preset must be fast, paper or accurate, got '$preset'" ;;
     esac
