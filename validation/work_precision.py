@@ -20,8 +20,9 @@ Quantities (coating from 0.3 s, the run to --end, default 1.8 s):
 Cost: cfdDemFoam's CPU time (its ExecutionTime; on 2 ranks the master's times 2), in one run of this
 script (two runs at a time on the 2 cores; CPU time is what such sharing disturbs least).
 
-The fast preset's candidates (PRESET_CANDIDATES: the paper's point and the numerics points cheaper
-than it) are run from all three beds too, and the presets are chosen from the errors of their mean
+The fast preset's candidates (PRESET_CANDIDATES, chosen by hand: the paper's point, the numerics
+points cheaper than it but for those with 8 radial cells, the fast point's neighbours) are run
+from all three beds too, and the presets are chosen from the errors of their mean
 quantities (presets()): one run's Cv wanders by more than the floor.
 
 Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table and the
@@ -90,6 +91,10 @@ POINTS = {
     "soft-kn300-steps4": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "4"],
     "soft-kn300-steps4-skin1mm": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "4", "--skin", "0.001"],
     "soft-kn300-steps6-skin1mm": ["--kn", "300", "--dem-dt", "6.12e-05", "--steps", "6", "--skin", "0.001"],
+    # the fast point of 2026-12-25 (k_n 500) with the larger skin and the gas every 4 DEM steps
+    "soft-kn500-skin1mm": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "3", "--skin", "0.001"],
+    "soft-kn500-steps4": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "4"],
+    "soft-kn500-steps4-skin1mm": ["--kn", "500", "--dem-dt", "4.74e-05", "--steps", "4", "--skin", "0.001"],
     "flux": ["--coating", "flux"],
     "shadow": ["--coating", "shadow"],
     "lab": ["--frame", "lab"],
@@ -309,10 +314,13 @@ FAST_FLOORS = 2.0  # fast: Cv and the exact circulation time within this many no
 # three beds of the reference: a single run's Cv wanders by more than the floor between runs that
 # differ only in rounding (2026-12-25: the paper's settings 2.8 % from the reference, the same with a
 # 1 mm neighbour skin 4.4 %, on 2 ranks 2.5 %), so a choice among points a floor or two apart needs
-# the mean over beds. The numerics points cheaper than the paper's in the single-bed study.
+# the mean over beds. The numerics points cheaper than the paper's in the single-bed study but for
+# the two with 8 radial cells (14-16 % off in Cv from one bed), and the fast point's neighbours
+# (a 1 mm skin, the gas every 4 DEM steps), added after it was chosen.
 PRESET_CANDIDATES = ("paper", "dt3e-5", "soft-kn1250", "soft-kn500", "soft-kn300", "steps20", "steps50",
                      "soft-kn500-steps6", "skin1mm", "soft-kn300-skin1mm", "soft-kn300-steps4",
-                     "soft-kn300-steps4-skin1mm", "soft-kn300-steps6-skin1mm")
+                     "soft-kn300-steps4-skin1mm", "soft-kn300-steps6-skin1mm", "soft-kn500-skin1mm",
+                     "soft-kn500-steps4", "soft-kn500-steps4-skin1mm")
 
 
 def presets(ok, floor, paper_cost, ref_costs):

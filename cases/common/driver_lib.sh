@@ -31,7 +31,7 @@ dem_numerics_usage() {
   --dem-dt DT        DEM time step in s (default: the paper's 1.5e-5, cases/common/paper_dem.in)
   --kn K             normal spring stiffness in N/m at the same restitution (default: the paper's
                      5000); the bed the run starts from was settled with the paper's
-  --skin S          neighbour skin in m (default: the case's own, 0.5 mm; 1 mm in the RFB's lab
+  --skin S           neighbour skin in m (default: the case's own, 0.5 mm; 1 mm in the RFB's lab
                      frame): numerics only, the lists are rebuilt before a pair can touch unseen
                      (docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds)
   --guards stop|warn fix stability/guard (time step against T_d, overlaps): stop a run past its

@@ -80,6 +80,57 @@ class MeanQuantities(unittest.TestCase):
         self.assertAlmostEqual(floor["circ_exact"], 0.0)
 
 
+class CandidateRows(unittest.TestCase):
+    """candidate_rows on stubbed runs: folder names stand for runs, their quantities and costs are
+    made here."""
+    def setUp(self):
+        self.saved = wp.quantities, wp.cost, wp.failure_reason
+        t = 0.1 * np.arange(16)
+        r = np.array([0.04, 0.05, 0.06])
+
+        def quantities(folder):
+            cv = {"paper-1": 0.60, "paper-2": 0.62, "paper-3": 0.64, "fast-1": 0.70, "fast-2": 0.70, "fast-3": 0.70}[folder]
+            return {"cv_series": (t, np.full_like(t, cv)), "profile": (r, np.full(3, 0.5)), "circ_paper": 0.1,
+                    "circ_exact": 0.1, "drop": 1000.0, "inner_radius": 0.04}
+        wp.quantities = quantities
+        wp.cost = lambda folder, options: ({"paper": 90.0, "fast": 30.0}[folder.split("-")[0]] + float(folder[-1]), 0.0)
+        wp.failure_reason = lambda name, seed, base: "3529 of 3529 particles were lost"
+        self.ref = {"cv_t": t, "cv": np.full_like(t, 0.62), "r": r, "phi": np.full(3, 0.5), "circ_paper": 0.1,
+                    "circ_exact": 0.1, "drop": 1000.0, "inner_radius": 0.04}
+
+    def tearDown(self):
+        wp.quantities, wp.cost, wp.failure_reason = self.saved
+
+    def done(self, points, failed=()):
+        """points: (study point, stub run) pairs; the run's folder on bed s is '<stub>-<s>'."""
+        return [((name, ["--x", name], s), None if (name, s) in failed else f"{stub}-{s}")
+                for name, stub in points for s in (1, 2, 3)]
+
+    def test_the_errors_of_the_mean_and_the_speed_against_the_paper_mean(self):
+        done = self.done([("paper", "paper"), ("soft-kn500", "fast")])
+        rows = {r["point"]: r for r in wp.candidate_rows(done, [1, 2, 3], self.ref, FLOOR, "base")}
+        self.assertAlmostEqual(rows["paper"]["cv"], 0.0)  # the mean of 0.60, 0.62, 0.64 is the reference's
+        self.assertAlmostEqual(rows["soft-kn500"]["cv"], 0.08 / 0.62)
+        self.assertAlmostEqual(rows["paper"]["cpu_s"], 92.0)
+        self.assertAlmostEqual(rows["soft-kn500"]["speedup_vs_paper"], 92.0 / 32.0)
+        self.assertAlmostEqual(rows["soft-kn500"]["cv_vs_floor"], (0.08 / 0.62) / 0.02)
+
+    def test_a_failed_bed_gives_a_failed_row_naming_it(self):
+        done = self.done([("paper", "paper"), ("steps50", "fast")], failed={("steps50", 2)})
+        rows = {r["point"]: r for r in wp.candidate_rows(done, [1, 2, 3], self.ref, FLOOR, "base")}
+        self.assertTrue(rows["steps50"]["failed"])
+        self.assertIn("bed 2: 3529 of 3529 particles were lost", rows["steps50"]["reason"])
+        self.assertFalse(rows["paper"]["failed"])
+
+    def test_one_bed_no_candidates(self):
+        done = [(("paper", ["--x"], 1), "paper-1")]
+        self.assertEqual(wp.candidate_rows(done, [1], self.ref, FLOOR, "base"), [])
+
+    def test_points_that_are_no_candidates_are_left_out(self):
+        done = self.done([("radial8", "paper")])
+        self.assertEqual(wp.candidate_rows(done, [1, 2, 3], self.ref, FLOOR, "base"), [])
+
+
 class Table(unittest.TestCase):
     def test_failed_row_has_the_table_width_and_bold_below_the_floor(self):
         rows = [point("paper", 100, 0.10, 0.01), {"point": "broken", "options": "--y", "failed": True, "reason": "voidage <= 0"}]

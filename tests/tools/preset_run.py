@@ -4,7 +4,8 @@ point (validation/results/work_precision/work_precision.json, presets.fast.optio
 (couplingProperties, the mesh), so that the driver's preset cannot drift from what the study
 chose, and the study's measured speed and errors into summary.txt; an explicit option wins over
 the preset (`--preset accurate --steps 7`: the reference's 24 radial cells and divided, smoothed
-voidage, but 7 steps; `--skin` reaches LIGGGHTS' neighbor command). Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
+voidage, but 7 steps; `--skin` reaches LIGGGHTS' neighbor command); the FB driver's fast preset
+and --skin the same. Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
 import json
 import os
 import re
@@ -84,14 +85,28 @@ def main():
         pairs = dict(zip(words[::2], words[1::2]))
         pairs["--steps"] = "7"
         failures += check_point(accurate, " ".join(f"{k} {v}" for k, v in pairs.items()), "--preset accurate --steps 7")
+        # the FB driver takes the same preset (the springs, DEM step and coupling interval of the
+        # study's fast point) and --skin (its box walls' file has its own default): 10 ms from a bed
+        # settled for 0.05 s (two samples of the tracked particles)
+        fb = os.path.join(work, "fb")
+        run([os.path.join(ROOT, "cases", "fb-paper", "Allrun"), "--reduced", "--preset", "fast", "--skin", "0.0012",
+             "--settle", "0.05", "--settle-dir", os.path.join(work, "fb-settle"), "--end", "0.01", "--run-dir", fb],
+            os.path.join(work, "log.fb"))
+        if chosen is not None:
+            fast_words = chosen["options"].split()
+            fb_pairs = [(o, v) for o, v in zip(fast_words[::2], fast_words[1::2]) if o != "--radial-cells"]  # the FB keeps its --cell
+            failures += check_point(fb, " ".join(f"{o} {v}" for o, v in fb_pairs), "FB --preset fast")
         # --skin reaches LIGGGHTS' neighbor command (the walls' file keeps its own default otherwise)
         fast_words = (chosen or {}).get("options", "").split()
         fast_skin = dict(zip(fast_words[::2], fast_words[1::2])).get("--skin", "0.0005")
-        for case, skin in ((accurate, "0.0012"), (fast, fast_skin)):
-            # cfdDemFoam hands the value over at full precision (0.0012 as 0.0011999999999999999)
-            printed = re.findall(r"^neighbour skin: (\S+) m$", open(os.path.join(case, "log.liggghts"), errors="replace").read(), re.M)
-            if not printed or abs(float(printed[-1]) - float(skin)) > 1e-12 * float(skin):
-                failures.append(f"{os.path.basename(case)}: log.liggghts prints the neighbour skin {printed or 'nowhere'}, not {skin} m")
+        for case, skin in ((accurate, "0.0012"), (fast, fast_skin), (fb, "0.0012")):
+            # LIGGGHTS' log echoes the neighbor command with the variable expanded; cfdDemFoam hands the
+            # value over at full precision (0.0012 as 0.0011999999999999999)
+            log = open(os.path.join(case, "log.liggghts"), errors="replace").read()
+            for what, pattern in (("neighbor command", r"^neighbor ([0-9.eE+-]+) bin$"), ("printed skin", r"^neighbour skin: (\S+) m$")):
+                found = re.findall(pattern, log, re.M)
+                if not found or abs(float(found[-1]) - float(skin)) > 1e-12 * float(skin):
+                    failures.append(f"{os.path.basename(case)}: log.liggghts' {what} gives the skin {found or 'nowhere'}, not {skin} m")
     for f in failures:
         print("FAIL: " + f)
     print(f"preset_run: {'ok' if not failures else str(len(failures)) + ' failures'}")
