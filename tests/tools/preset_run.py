@@ -5,7 +5,8 @@ point (validation/results/work_precision/work_precision.json, presets.fast.optio
 chose, and the study's measured speed and errors into summary.txt; an explicit option wins over
 the preset (`--preset accurate --steps 7`: the reference's 24 radial cells and divided, smoothed
 voidage, but 7 steps; `--skin` reaches LIGGGHTS' neighbor command); the FB driver's fast preset
-and --skin the same. Short runs (3 ms) from a bed spun up for 0.1 s in a temporary folder."""
+and --skin the same. Short runs (RFB 3 ms from a bed spun up for 0.1 s, FB 10 ms from a bed settled
+for 0.05 s) in a temporary folder."""
 import json
 import os
 import re
@@ -92,13 +93,12 @@ def main():
         run([os.path.join(ROOT, "cases", "fb-paper", "Allrun"), "--reduced", "--preset", "fast", "--skin", "0.0012",
              "--settle", "0.05", "--settle-dir", os.path.join(work, "fb-settle"), "--end", "0.01", "--run-dir", fb],
             os.path.join(work, "log.fb"))
-        if chosen is not None:
-            fast_words = chosen["options"].split()
-            fb_pairs = [(o, v) for o, v in zip(fast_words[::2], fast_words[1::2]) if o != "--radial-cells"]  # the FB keeps its --cell
-            failures += check_point(fb, " ".join(f"{o} {v}" for o, v in fb_pairs), "FB --preset fast")
-        # --skin reaches LIGGGHTS' neighbor command (the walls' file keeps its own default otherwise)
         fast_words = (chosen or {}).get("options", "").split()
-        fast_skin = dict(zip(fast_words[::2], fast_words[1::2])).get("--skin", "0.0005")
+        fast_pairs = list(zip(fast_words[::2], fast_words[1::2]))
+        if chosen is not None:  # the FB keeps its --cell
+            failures += check_point(fb, " ".join(f"{o} {v}" for o, v in fast_pairs if o != "--radial-cells"), "FB --preset fast")
+        # --skin reaches LIGGGHTS' neighbor command (the walls' file keeps its own default otherwise)
+        fast_skin = dict(fast_pairs).get("--skin", "0.0005")
         for case, skin in ((accurate, "0.0012"), (fast, fast_skin), (fb, "0.0012")):
             # LIGGGHTS' log echoes the neighbor command with the variable expanded; cfdDemFoam hands the
             # value over at full precision (0.0012 as 0.0011999999999999999)
