@@ -289,14 +289,20 @@ def candidate_rows(done, seeds, ref, floor, base):
                "cpu_s": float(np.mean([cost(f, options)[0] for f in fs]))}
         row.update(errors(mean_quantities([quantities(f) for f in fs]), ref))
         rows.append(row)
-    paper_cost = next((r["cpu_s"] for r in rows if r["point"] == "paper" and not r["failed"]), math.nan)
-    for r in rows:
-        if r["failed"]:
-            continue
+    add_ratios(rows, floor)
+    return rows
+
+
+def add_ratios(rows, floor):
+    """Each measured row's speed against the paper point's row among them and its errors in noise
+    floors (NaN where there is no paper row or no floor)."""
+    measured = [r for r in rows if not r["failed"]]
+    paper_cost = next((r["cpu_s"] for r in measured if r["point"] == "paper"), math.nan)
+    for r in measured:
         r["speedup_vs_paper"] = paper_cost / r["cpu_s"] if r["cpu_s"] else math.nan
         for k in QUANTITIES:
             r[k + "_vs_floor"] = r[k] / floor[k] if floor.get(k) else math.nan
-    return rows
+    return paper_cost
 
 
 def pareto(points):
@@ -432,11 +438,7 @@ def main():
         rows.append(row)
     ref_costs = [cost(f, REFERENCE)[0] for f in refs]
     ok = [r for r in rows if not r["failed"]]
-    paper_cost = next((r["cpu_s"] for r in ok if r["point"] == "paper"), math.nan)
-    for r in ok:
-        r["speedup_vs_paper"] = paper_cost / r["cpu_s"] if r["cpu_s"] else math.nan
-        for k in QUANTITIES:
-            r[k + "_vs_floor"] = r[k] / floor[k] if k in floor and floor[k] > 0 else math.nan
+    paper_cost = add_ratios(rows, floor)
     candidates = candidate_rows(done, seeds, ref, floor, base)
     measured = [r for r in candidates if not r["failed"]]
     out = os.path.join(ROOT, "validation", "run", "work-precision-quick") if a.quick else \
