@@ -8,6 +8,7 @@ add_library(rfbLiggghtsStyles SHARED
   fix_stability_guard.cpp
   fix_wall_gran_turning.cpp
   pair_gran_paper.cpp
+  neighbor_rfb.cpp
   per_atom_store.cpp)
 target_include_directories(rfbLiggghtsStyles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 

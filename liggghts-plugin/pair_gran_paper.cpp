@@ -34,14 +34,14 @@ namespace {
 constexpr int CONTACT_NORMAL_MODEL = 1 << 0;
 constexpr int CONTACT_TANGENTIAL_MODEL = 1 << 2;
 
-const char *usage = "pair_style gran ... [kernel paper|stock]; the paper's kernel runs for model "
+const char *usage = "pair_style gran ... [kernel paper|stock] [lists fast|stock]; the paper's kernel runs for model "
                     "hooke/stiffness tangential history [absolute_damping on|off] [tangential_damping on|off] "
                     "[limitForce on|off]";
 
 }  // namespace
 
 PairGranPaper::PairGranPaper(LAMMPS *lmp)
-    : PairGranProxy(lmp), paperLaw_(false), kernelPaper_(true), absoluteDamping_(false), tangentialDamping_(true),
+    : PairGranProxy(lmp), paperLaw_(false), kernelPaper_(true), fastLists_(true), absoluteDamping_(false), tangentialDamping_(true),
       limitForce_(false), kn_(nullptr), kt_(nullptr), gammaN_(nullptr), gammaT_(nullptr), friction_(nullptr),
       shearOffset_(-1), fastCalls_(0), stockCalls_(0)
 {
@@ -49,20 +49,26 @@ PairGranPaper::PairGranPaper(LAMMPS *lmp)
 
 void PairGranPaper::settings(int narg, char **arg)
 {
-  // Our one keyword, `kernel paper|stock`, is taken out; the rest goes to the stock style, which
-  // checks it as usual. The specialised loop runs for the paper's law only: the stock style's
-  // words for it and at most its three switches of that law; any other model is the stock style's.
+  // Our keywords, `kernel paper|stock` and `lists fast|stock`, are taken out; the rest goes to the
+  // stock style, which checks it as usual. The specialised loop runs for the paper's law only: the
+  // stock style's words for it and at most its three switches of that law; any other model is the
+  // stock style's.
   std::vector<char *> rest;
   kernelPaper_ = true;
+  fastLists_ = true;
   for (int k = 0; k < narg; k++) {
-    if (strcmp(arg[k], "kernel") == 0) {
+    const bool kernel = strcmp(arg[k], "kernel") == 0, lists = strcmp(arg[k], "lists") == 0;
+    if (kernel || lists) {
+      const char *fast = kernel ? "paper" : "fast";
       if (k + 1 >= narg)
-        error->all(FLERR, (std::string("Illegal pair_style gran command: keyword 'kernel' is missing a value (usage: ") + usage + ")").c_str());
-      if (strcmp(arg[k + 1], "paper") == 0) kernelPaper_ = true;
-      else if (strcmp(arg[k + 1], "stock") == 0) kernelPaper_ = false;
+        error->all(FLERR, (std::string("Illegal pair_style gran command: keyword '") + arg[k] +
+                           "' is missing a value (usage: " + usage + ")").c_str());
+      bool &flag = kernel ? kernelPaper_ : fastLists_;
+      if (strcmp(arg[k + 1], fast) == 0) flag = true;
+      else if (strcmp(arg[k + 1], "stock") == 0) flag = false;
       else
-        error->all(FLERR, (std::string("Illegal pair_style gran command: keyword 'kernel' expects paper or stock, got '") +
-                           arg[k + 1] + "' (usage: " + usage + ")").c_str());
+        error->all(FLERR, (std::string("Illegal pair_style gran command: keyword '") + arg[k] + "' expects " + fast +
+                           " or stock, got '" + arg[k + 1] + "' (usage: " + usage + ")").c_str());
       k++;
       continue;
     }

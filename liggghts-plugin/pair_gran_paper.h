@@ -5,7 +5,8 @@
    the same forces, torques and shear history to the bit, at a fraction of the cost. Other models,
    and any feature of the stock style outside that law (energy and virial tallies, contact-force
    storage, rigid bodies, frozen groups, relaxation), run the stock loop, so results never depend
-   on which loop ran; `kernel stock` forces the stock loop. */
+   on which loop ran; `kernel stock` forces the stock loop. Its neighbour lists are built by
+   NeighborRfb (neighbor_rfb.h), the same lists faster; `lists stock` asks for LIGGGHTS' build. */
 
 #ifdef PAIR_CLASS
 // Registered at run time by style_registry.cpp, not through style_pair.h.
@@ -29,6 +30,9 @@ class PairGranPaper : public PairGranProxy {
   // stock one.
   bigint fastCalls() const { return fastCalls_; }
   bigint stockCalls() const { return stockCalls_; }
+  // keyword lists (default fast): the neighbour lists of this style built by NeighborRfb
+  // (neighbor_rfb.h), or by LIGGGHTS' own build
+  bool fastLists() const { return fastLists_; }
 
  private:
   bool fastPathApplies(int eflag, int vflag, int addflag);
@@ -36,6 +40,7 @@ class PairGranPaper : public PairGranProxy {
 
   bool paperLaw_;     // settings() named the paper's law
   bool kernelPaper_;  // keyword kernel (default paper)
+  bool fastLists_;    // keyword lists (default fast)
   bool absoluteDamping_, tangentialDamping_, limitForce_;
   double **kn_, **kt_, **gammaN_, **gammaT_, **friction_;  // per type pair, from force->registry
   int shearOffset_;  // of "shearx" in a contact's history

@@ -13,6 +13,7 @@
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
+#include "neighbor_rfb.h"
 #include "pair_gran_paper.h"
 
 using LAMMPS_NS::Fix;
@@ -80,6 +81,16 @@ void registerStyles(LAMMPS* lmp)
     (*map)["wall/gran/turning"] = &createFix<LAMMPS_NS::FixWallGranTurning>;
     // pair_style gran with the paper kernel: the stock style's name, which LIGGGHTS' fixes look for
     if (lmp->force && lmp->force->pair_map) (*lmp->force->pair_map)["gran"] = &createPair<LAMMPS_NS::PairGranPaper>;
+    // the Neighbor with the faster granular build, while the instance's own is as its constructor
+    // left it (just made, or made again by `clear`): no list, no request now or from a past run,
+    // never built (ncalls is not set before init, so it cannot tell); every other object reaches
+    // it through lmp->neighbor, which Pointers holds by reference
+    LAMMPS_NS::Neighbor*& neighbor = lmp->neighbor;
+    if (neighbor && !dynamic_cast<LAMMPS_NS::NeighborRfb*>(neighbor) && neighbor->nlist == 0 &&
+        neighbor->nrequest == 0 && neighbor->old_nrequest == 0 && neighbor->ago == -1) {
+        delete neighbor;
+        neighbor = new LAMMPS_NS::NeighborRfb(lmp);
+    }
 }
 
 bool stylesRegistered(LAMMPS* lmp)

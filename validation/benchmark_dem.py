@@ -14,6 +14,9 @@ Configurations, each started from the same restart (cases/rfb-dem --full, 2.0 s 
   rotating-stockkernel   rotating, with LIGGGHTS' own pair loop (pair_style gran ... kernel stock)
                  instead of liggghts-rfb's paper kernel (the default of pair_style gran in
                  liggghts-rfb, doc/pair_gran_paper.txt); the Pair time of the two is reported
+  rotating-stocklists   rotating, with LIGGGHTS' own build of the neighbour lists
+                 (pair_style gran ... lists stock) instead of liggghts-rfb's (NeighborRfb,
+                 liggghts-plugin/neighbor_rfb.h); the same lists, so the same steps to the bit
   rest-frame     the vessel at rest: fix rotating/frame omega 0 0 0 with its gravity keyword (the
                  fix then hooks only gravity into the step; issue 10 asks to measure that an
                  omega of 0 costs nothing)
@@ -95,8 +98,9 @@ def script(config, restart, meshes):
         text += f"include {CASE}/DEM/frame_lab.in\n"
     else:
         text += f"include {CASE}/DEM/frame_rotating.in\n"
-        if config == "rotating-stockkernel":
-            text += ("pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock\n"
+        if config in ("rotating-stockkernel", "rotating-stocklists"):
+            keyword = "kernel" if config == "rotating-stockkernel" else "lists"
+            text += (f"pair_style gran model hooke/stiffness tangential history absolute_damping on {keyword} stock\n"
                      "pair_coeff * *\n")
         model = config.split("+")[1] if "+" in config else None
         if model:
@@ -145,7 +149,7 @@ GROUPS = [("pair kernel (stock Granular<...>::compute_force, the neighbour loop)
           ("walls (fix wall/gran, primitive)", r"Walls::Granular|FixWallGran"),
           ("integrator (fix nve/sphere)", r"FixNVESphere"),
           ("fix rotating/frame (ours)", r"FixRotatingFrame|rfb::FreeFlight|rfb::RotatingFrame"),
-          ("neighbour lists", r"Neighbor::|NPair|granular_bin"),
+          ("neighbour lists", r"Neighbor::|NeighborRfb::|NPair|granular_bin"),
           ("MPI (Open MPI)", r"^(opal_|ompi_|mca_|PMPI)|libopen-pal|libmpi|mca_btl|mca_coll|mca_pml"),
           ("unresolved addresses in libliggghts", r"^0x"),
           ("kernel", r"\[kernel"),
@@ -214,7 +218,8 @@ def main():
     p.add_argument("--repeats", type=int, default=2)
     p.add_argument("--np", default="1,2")
     p.add_argument("--configs", default="lab-stock,lab-surface,rotating,rotating+residence,rotating+flux,rotating+shadow,"
-                                        "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity,rotating-stockkernel")
+                                        "rotating+residence-noskip,rotating+flux-noskip,rest-frame,rest-gravity,rotating-stockkernel,"
+                                        "rotating-stocklists")
     p.add_argument("--out", default=None, help="default build/benchmarks/dem_benchmark.md (dem_profile.md with --perf)")
     p.add_argument("--perf", metavar="CONFIG", help="profile this configuration with Linux perf instead")
     a = p.parse_args()

@@ -28,6 +28,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "neighbor_rfb.h"
 #include "output.h"
 #include "timer.h"
 #include "universe.h"
@@ -88,6 +89,9 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     char arg0[] = "liggghts", arg1[] = "-log", arg2[] = "none", arg3[] = "-screen", arg4[] = "none";
     char* argv[] = {arg0, arg1, arg2, arg3, arg4};
     auto* lmp = new LAMMPS_NS::LAMMPS(5, argv, MPI_COMM_WORLD);
+    // the library's own Neighbor, before registerStyles puts liggghts-rfb's (a class derived from
+    // it, neighbor_rfb.h, which relies on this layout) in its place
+    const std::size_t libraryNeighbor = allocatedSize(lmp->neighbor);
     rfb::registerStyles(lmp);
     lmp->input->one("atom_style granular");
     lmp->input->one("region box block -1 1 -1 1 -1 1 units box");
@@ -107,7 +111,9 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     EXPECT_LIBRARY_SIZE(lmp->input, Input);
     EXPECT_LIBRARY_SIZE(lmp->atom, Atom);
     EXPECT_LIBRARY_SIZE(lmp->update, Update);
-    EXPECT_LIBRARY_SIZE(lmp->neighbor, Neighbor);
+    EXPECT_EQ(libraryNeighbor, sizeof(LAMMPS_NS::Neighbor))
+        << "Neighbor: library allocated " << libraryNeighbor << " bytes, header says " << sizeof(LAMMPS_NS::Neighbor);
+    EXPECT_NE(dynamic_cast<LAMMPS_NS::NeighborRfb*>(lmp->neighbor), nullptr) << "registerStyles installs NeighborRfb";
     EXPECT_LIBRARY_SIZE(lmp->domain, Domain);
     EXPECT_LIBRARY_SIZE(lmp->force, Force);
     EXPECT_LIBRARY_SIZE(lmp->modify, Modify);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "liggghts_session.h"
+#include "neighbor_rfb.h"
 #include "paper_contact.h"
 #include "style_registry.h"
 
@@ -221,6 +222,8 @@ TEST(FixRotatingFrame, styles_survive_clear)
     EXPECT_TRUE(rfb::stylesRegistered(session.lmp));
     EXPECT_NO_THROW(session.fixScalar("f"));
     EXPECT_NO_THROW(session.fixVector("s", 0));
+    // and the Neighbor with the faster granular build is back in place of clear's new one
+    EXPECT_NE(dynamic_cast<LAMMPS_NS::NeighborRfb*>(session.lmp->neighbor), nullptr);
 }
 
 namespace {

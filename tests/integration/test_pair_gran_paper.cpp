@@ -1,7 +1,9 @@
-// pair_style gran's paper kernel (liggghts-rfb) against LIGGGHTS' own loop (kernel stock) with the
-// paper's law: the same bed to the bit, the kernel really used, restarts, other models left alone.
+// pair_style gran's paper kernel and neighbour build (liggghts-rfb) against LIGGGHTS' own loop and
+// build (kernel stock lists stock) with the paper's law: the same bed to the bit, the same lists
+// entry for entry, the kernel and the build really used, restarts, other models left alone.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -9,6 +11,8 @@
 #include "force.h"
 #include "lammps.h"
 #include "liggghts_session.h"
+#include "neigh_list.h"
+#include "neighbor_rfb.h"
 #include "pair_gran_paper.h"
 
 using rfb::Vector3;
@@ -17,7 +21,8 @@ using rfbtest::LiggghtsSession;
 namespace {
 
 const char* paperKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on";
-const char* stockKernel = "pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock";
+const char* stockKernel =
+    "pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock lists stock";
 
 // The pile's five walls, the integrator and 10 G (again after read_restart: fixes are not kept).
 void pileBoxAndGravity(LiggghtsSession& session)
@@ -43,7 +48,8 @@ void makePile(LiggghtsSession& session, bool paper, bool absoluteDamping = true)
         // damping per unit reduced mass (1/s): the kernel's other branch
         session.commands({"fix gn all property/global gamman peratomtypepair 2 40 40 40 40",
                           "fix gt all property/global gammat peratomtypepair 2 40 40 40 40",
-                          std::string("pair_style gran model hooke/stiffness tangential history") + (paper ? "" : " kernel stock"),
+                          std::string("pair_style gran model hooke/stiffness tangential history") +
+                              (paper ? "" : " kernel stock lists stock"),
                           "pair_coeff * *"});
     }
     unsigned seed = 777u;
@@ -81,6 +87,35 @@ LAMMPS_NS::PairGranPaper* kernel(LiggghtsSession& session)
     return dynamic_cast<LAMMPS_NS::PairGranPaper*>(session.lmp->force->pair);
 }
 
+LAMMPS_NS::NeighborRfb* neighbor(LiggghtsSession& session)
+{
+    return dynamic_cast<LAMMPS_NS::NeighborRfb*>(session.lmp->neighbor);
+}
+
+// The pair style's list as the pair loop reads it: per atom (by tag) its neighbours' tags, their
+// contact flags and contact history, in list order.
+std::vector<std::vector<double>> listEntries(LiggghtsSession& session)
+{
+    LAMMPS_NS::PairGranPaper* pair = kernel(session);
+    LAMMPS_NS::NeighList* list = pair->list;
+    LAMMPS_NS::NeighList* history = pair->listgranhistory;
+    const int dnum = history ? history->dnum : 0;
+    std::vector<std::vector<double>> entries(session.count() + 1);
+    int* tag = session.lmp->atom->tag;
+    for (int ii = 0; ii < list->inum; ++ii) {
+        const int i = list->ilist[ii];
+        std::vector<double>& e = entries.at(tag[i]);
+        e.push_back(ii);  // the list's order of the atoms too
+        for (int m = 0; m < list->numneigh[i]; ++m) {
+            e.push_back(tag[list->firstneigh[i][m]]);
+            if (!history) continue;
+            e.push_back(history->firstneigh[i][m]);
+            for (int d = 0; d < dnum; ++d) e.push_back(history->firstdouble[i][m * dnum + d]);
+        }
+    }
+    return entries;
+}
+
 }  // namespace
 
 TEST(PairGranPaper, same_bed_as_the_stock_loop_to_the_bit)
@@ -101,7 +136,46 @@ TEST(PairGranPaper, same_bed_as_the_stock_loop_to_the_bit)
     EXPECT_GE(kernel(paper)->fastCalls(), 3990);
     EXPECT_LE(kernel(paper)->stockCalls(), 4);
     EXPECT_EQ(paper.count(), 288);
+    // and the lists came from NeighborRfb's build in the one, from LIGGGHTS' in the other
+    ASSERT_NE(neighbor(paper), nullptr);
+    ASSERT_NE(neighbor(stock), nullptr);
+    EXPECT_GE(neighbor(paper)->fastBuilds(), 10);
+    EXPECT_EQ(neighbor(paper)->stockBuilds(), 0);
+    EXPECT_EQ(neighbor(stock)->fastBuilds() + neighbor(stock)->stockBuilds(), 0);
 }
+
+TEST(PairGranPaper, neighbour_build_gives_the_stock_lists_entry_for_entry)
+{
+    // Both builds from the same pile at the same step, every list compared: the neighbours in the
+    // stock order, the contact flags, the shear history carried over from the partners.
+    LiggghtsSession stock, paper;
+    makePile(stock, true);
+    makePile(paper, true);
+    size_t mostTouching = 0;
+    stock.command("pair_style gran model hooke/stiffness tangential history absolute_damping on lists stock");
+    stock.command("pair_coeff * *");
+    for (int k = 0; k < 6; ++k) {
+        stock.command("run 500");
+        paper.command("run 500");
+        ASSERT_EQ(differences(state(stock), state(paper)), 0) << "after " << 500 * (k + 1) << " steps";
+        const auto a = listEntries(stock), b = listEntries(paper);
+        size_t pairs = 0, touching = 0;
+        for (size_t t = 1; t < a.size(); ++t) {
+            ASSERT_EQ(a[t], b[t]) << "atom " << t << " after " << 500 * (k + 1) << " steps";
+            pairs += a[t].size();
+        }
+        const size_t stride = 2 + kernel(paper)->listgranhistory->dnum;  // tag, flag, history
+        for (size_t t = 1; t < b.size(); ++t)
+            for (size_t m = 2; m < b[t].size(); m += stride) touching += b[t][m] != 0.0;
+        EXPECT_GT(pairs, 288u * 5) << "a pile with neighbours";
+        mostTouching = std::max(mostTouching, touching);
+        std::printf("after %d steps: %zu list entries, %zu pairs flagged in contact\n", 500 * (k + 1), pairs, touching);
+    }
+    EXPECT_GT(mostTouching, 200u) << "contacts with history carried over";
+    EXPECT_EQ(neighbor(stock)->fastBuilds(), 0);
+    EXPECT_GE(neighbor(paper)->fastBuilds(), 10);
+}
+
 
 TEST(PairGranPaper, same_bed_without_absolute_damping)
 {
