@@ -28,7 +28,7 @@ from rfbcoating import bed, circulation, coating, params, results
 from rfbcoating.liggghts import dump_series, read_dump, read_snapshots
 from rfbcoating.openfoam import coupling_value, read_pressure_drop
 from rfbcoating.results import ResultsError
-from rfbcoating.runs import read_fix_coating, read_run_info
+from rfbcoating.runs import dem_clock, read_fix_coating, read_run_info
 
 PROFILE_BIN = 0.0005  # m, a quarter particle diameter (cases/rfb-dem/postprocess.py)
 CM_UNIT = "DEM steps in the spray zone (fix spray/coating model residence)"
@@ -52,21 +52,29 @@ def particle_dumps(run):
             if "final" not in os.path.basename(p)]
 
 
-def tracked(run, dt, clock_origin, period):
+def tracked(run, dem_time, clock_origin, period):
     path = os.path.join(run, "VTK-particles", "tracked.txt")
-    steps, rows, ids = read_snapshots(path)
-    times = clock(np.array(steps) * dt, clock_origin)
-    cms = np.array(rows)
+    steps, rows, ids = read_snapshots(path, minimum=0)
     gap = circulation.default_gap(period)
-    return coating.particles_rows(times, ids, cms), circulation.interval_rows(times, cms, ids, gap), gap
+    if len(steps) < 2:
+        # a run shorter than two samples (one every trackEvery DEM steps) has no circulation
+        # interval: its samples are kept, circulation.csv is empty, and the driver says so
+        print("write_results.py: %s: %d complete snapshot(s) of the tracked particles, too short a run for "
+              "a circulation interval: circulation.csv is empty" % (path, len(steps)), file=sys.stderr)
+        if not steps:
+            return [], [], gap
+    times = clock(np.array([dem_time(s) for s in steps]), clock_origin)
+    cms = np.array(rows)
+    intervals = circulation.interval_rows(times, cms, ids, gap) if len(steps) >= 2 else []
+    return coating.particles_rows(times, ids, cms), intervals, gap
 
 
-def rfb_bed(run, dumps, dt, clock_origin, coat_start, depth):
+def rfb_bed(run, dumps, dem_time, clock_origin, coat_start, depth):
     """(radial profile rows, bed thickness rows) of the coupled RFB's dumps."""
     R = params.read()["R"]
     profiles, thickness, centres = [], [], None
     for step, path in dumps:
-        t = clock(step * dt, clock_origin)
+        t = clock(dem_time(step), clock_origin)
         b = read_dump(path)
         edges, phi, _ = bed.radial_profile(b["x"], b["z"], b["radius"], depth, R, PROFILE_BIN)
         thickness.append((t, R - bed.inner_radius(edges, phi)[0]))
@@ -80,8 +88,8 @@ def rfb_bed(run, dumps, dt, clock_origin, coat_start, depth):
     return list(zip(centres, np.mean(profiles, axis=0))), thickness
 
 
-def fb_bed_height(dumps, dt, clock_origin):
-    return [(clock(step * dt, clock_origin), float(np.percentile(read_dump(path)["z"], 99))) for step, path in dumps]
+def fb_bed_height(dumps, dem_time, clock_origin):
+    return [(clock(dem_time(step), clock_origin), float(np.percentile(read_dump(path)["z"], 99))) for step, path in dumps]
 
 
 def coupled(run, a):
@@ -91,14 +99,15 @@ def coupled(run, a):
         raise ResultsError(os.path.join(run, "constant", "couplingProperties") + ": no demTimeStep")
     omega = value("vesselOmega") or 0.0
     period = 2 * math.pi / omega if omega else None
-    cm_rows, interval_rows, gap = tracked(run, dt, clock_origin, period)
+    dem_time = dem_clock(run, dt)  # not step x dt when the DEM step changed since step 0
+    cm_rows, interval_rows, gap = tracked(run, dem_time, clock_origin, period)
     t, dp = read_pressure_drop(os.path.join(run, "postProcessing", "pressureDrop.dat"))
     dumps = particle_dumps(run)
     if a.kind == "rfb":
-        profile, height = rfb_bed(run, dumps, dt, clock_origin, coat_start, value("depth"))
+        profile, height = rfb_bed(run, dumps, dem_time, clock_origin, coat_start, value("depth"))
         height_meaning = "bed thickness R - r_in (m), r_in at half the plateau solid fraction"
     else:
-        profile, height = None, fb_bed_height(dumps, dt, clock_origin) or None
+        profile, height = None, fb_bed_height(dumps, dem_time, clock_origin) or None
         height_meaning = "bed surface (m above the distributor): 99th percentile of the particle centres' heights"
     particles = len(read_dump(dumps[-1][1])["id"]) if dumps else 0
     manifest = {"u0": value("superficialVelocity"), "particles": particles, "coating_start": coat_start,

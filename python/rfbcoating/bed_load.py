@@ -66,12 +66,14 @@ def turning_load(run, case, omega, since):
     if not os.path.isdir(folder):
         return None
     rho_p = paper_parameters()["rho"]
+    from rfbcoating.runs import dem_clock
+    dem_time = dem_clock(run, case["demTimeStep"])  # not step x dt when the DEM step changed since step 0
     loads = []
     for f in os.listdir(folder):
         if not (f.startswith("particles_") and f.endswith(".txt") and "final" not in f):
             continue
         step = int(f.split("_")[1].split(".")[0])
-        if step * case["demTimeStep"] - case["clockOrigin"] < since - 1e-9:
+        if dem_time(step) - case["clockOrigin"] < since - 1e-9:
             continue
         d = read_dump(os.path.join(folder, f))
         rows = [dict(x=x, z=z, vx=vx, vz=vz, radius=r)

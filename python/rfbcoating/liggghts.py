@@ -66,9 +66,11 @@ def read_tracked(path, dt):
     return (np.array(steps) - steps[0]) * dt, np.array(rows), ids
 
 
-def read_snapshots(path, cm_column=None):
+def read_snapshots(path, cm_column=None, minimum=2):
     """(steps, C_m rows, ids) of a multi-snapshot dump with an id column; cm_column defaults to
-    the first column that is not id."""
+    the first column that is not id. Fewer than `minimum` complete snapshots raise DumpError (a
+    time series needs two; a run shorter than two samples may ask for fewer and get ids None
+    when there is none)."""
     steps, rows, ids = [], [], None
     try:
         with open(path) as f:
@@ -110,8 +112,8 @@ def read_snapshots(path, cm_column=None):
             k += 9 + count
         else:
             k += 1
-    if len(steps) < 2:
-        raise DumpError("%s: fewer than two complete snapshots" % path)
+    if len(steps) < minimum:
+        raise DumpError("%s: fewer than %s complete snapshots" % (path, "two" if minimum == 2 else minimum))
     return steps, rows, ids
 
 

@@ -89,6 +89,20 @@ def read_fix_coating(path):
     return cols if len(cols["time"]) else None
 
 
+def dem_clock(run, dt):
+    """A function step -> DEM time (s) for the dumps of a coupled run: LIGGGHTS' own clock. Its
+    time is not step x dt when the DEM step changed since step 0: the coupled run continues the
+    spun-up bed's step count, made at the paper's DEM step, with its own (--dem-dt, --kn and the
+    fast and accurate presets set another). Anchored on the first row of the run's
+    postProcessing/coating.csv (fix spray/coating writes LIGGGHTS' step and time): time = t_0 +
+    (step - step_0) dt. Without that file or row, step x dt (right when the step never changed)."""
+    cols = read_fix_coating(os.path.join(run, "postProcessing", "coating.csv"))
+    if cols is None:
+        return lambda step: step * dt
+    step0, time0 = int(round(float(cols["step"][0]))), float(cols["time"][0])
+    return lambda step: time0 + (step - step0) * dt
+
+
 # The numbers of a coupled run's couplingProperties that its plots use: None = required,
 # else the default when the driver did not write it.
 COUPLED_CASE_NUMBERS = {"superficialVelocity": None, "vesselOmega": None, "depth": None, "filterRadius": None,

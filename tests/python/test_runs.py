@@ -68,6 +68,47 @@ class CoupledCase(unittest.TestCase):
 
 
 
+class DemClock(unittest.TestCase):
+    """rfbcoating.runs.dem_clock: LIGGGHTS' clock from the first row of postProcessing/coating.csv,
+    not step x dt, which is wrong for a coupled run at another DEM step than its spun-up bed's."""
+
+    def test_anchored_on_the_fix_output_when_the_step_changed(self):
+        # the fast preset's run: a bed spun up to 2.0 s at 1.5e-5 s (step 133333), then 4.74e-5 s
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, "postProcessing"))
+            with open(os.path.join(tmp, "postProcessing", "coating.csv"), "w") as f:
+                f.write("step,time,meanCoating,stdCoating,Cv,uncoatedFraction\n"
+                        "133380,2.0022278,0,0,0,1\n133440,2.0050718,0,0,0,1\n")
+            clock = runs.dem_clock(tmp, 4.74e-5)
+            self.assertAlmostEqual(clock(133333), 2.0, delta=1e-9)  # the coupled run's first dump
+            self.assertAlmostEqual(clock(133333 + 10000), 2.474, delta=1e-9)
+            self.assertGreater(abs(133333 * 4.74e-5 - 2.0), 4.3)  # what step x dt had made of it
+
+    def test_without_the_fix_output_step_times_dt(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            self.assertEqual(runs.dem_clock(tmp, 1.5e-5)(2000), 2000 * 1.5e-5)
+
+
+class ShortRun(unittest.TestCase):
+    """write_results.tracked on a run shorter than two samples of the tracked particles: its one
+    sample kept, no circulation interval (it used to stop the driver with exit 2)."""
+
+    def test_one_snapshot_gives_samples_and_no_interval(self):
+        import sys
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common"))
+        import write_results
+        with tempfile.TemporaryDirectory() as tmp:
+            os.makedirs(os.path.join(tmp, "VTK-particles"))
+            with open(os.path.join(tmp, "VTK-particles", "tracked.txt"), "w") as f:
+                f.write("ITEM: TIMESTEP\n133333\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
+                        "ITEM: ATOMS id f_spray[1]\n7 0\n3 0\n")
+            rows, intervals, _ = write_results.tracked(tmp, lambda step: 2.0 + (step - 133333) * 4.74e-5, 2.0, 0.155)
+            self.assertEqual(rows, [(0.0, 3, 0.0), (0.0, 7, 0.0)])
+            self.assertEqual(intervals, [])
+            open(os.path.join(tmp, "VTK-particles", "tracked.txt"), "w").close()
+            self.assertEqual(write_results.tracked(tmp, lambda step: 0.0, 2.0, 0.155)[:2], ([], []))
+
+
 class BuildBin(unittest.TestCase):
     """rfbcoating.runs.build_bin: $RFB_BIN first, else the folder of .rfb-build-dir, else an exit."""
 

@@ -24,6 +24,7 @@ import tempfile
 from rfbcoating import mpi
 from rfbcoating import params as paper_params
 from rfbcoating.bed_load import turning_bed
+from rfbcoating.runs import dem_clock
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -147,13 +148,14 @@ def physics(cfd, dump_dir, dumps, a):
 
 
 def coupled_time(lines, cfd):
-    """Time of a dump on the coupled run's clock (s): its DEM step times the DEM time step, minus
-    the clock origin (the spin-up's end) of couplingProperties."""
+    """Time of a dump on the coupled run's clock (s): the DEM clock at its step
+    (rfbcoating.runs.dem_clock: not step x dt when the DEM step changed since step 0), minus the
+    clock origin (the spin-up's end) of couplingProperties."""
     props = open(os.path.join(cfd, "constant", "couplingProperties")).read()
     dt = float(re.search(r"demTimeStep\s+([-+0-9.eE]+)\s*;", props).group(1))
     origin = float(re.search(r"clockOrigin\s+([-+0-9.eE]+)\s*;", props).group(1))
     step = int(lines[lines.index("ITEM: TIMESTEP") + 1])
-    return step * dt - origin
+    return dem_clock(cfd, dt)(step) - origin
 
 
 if __name__ == "__main__":

@@ -79,6 +79,13 @@ def main():
         speed = f"{(chosen or {}).get('speedup_vs_paper', float('nan')):.2f}x the paper's speed"
         if "preset fast" not in summary or speed not in summary:
             failures.append(f"summary.txt does not report the fast preset's measured '{speed}':\n{summary[-600:]}")
+        # the results' clock: the fast preset's DEM step is not the spun-up bed's, so the dumps' times
+        # are LIGGGHTS' clock (rfbcoating.runs.dem_clock), not step x dt (which put them 0.2 s late)
+        for table in ("bed_height", "particles_cm"):
+            with open(os.path.join(fast, "results", table + ".csv")) as f:
+                first = float(f.readlines()[1].split(",")[0])
+            if abs(first) > 1e-4:
+                failures.append(f"fast: results/{table}.csv starts at t = {first} s, not at the coupled run's start (0)")
         accurate = os.path.join(work, "accurate")
         run(common + ["--preset", "accurate", "--steps", "7", "--skin", "0.0012", "--run-dir", accurate], os.path.join(work, "log.accurate"))
         # the reference's options, the coupling interval replaced by the explicit --steps 7
