@@ -25,15 +25,26 @@ NeighborRfb::NeighborRfb(LAMMPS *lmp)
 {
 }
 
+namespace {
+
+// The request of liggghts-rfb's pair_style gran, unless it asked for the stock build (lists stock).
+bool fastListsRequested(const NeighRequest *rq)
+{
+  if (!rq || !rq->pair || !rq->requestor) return false;
+  const PairGranPaper *pair = dynamic_cast<PairGranPaper *>(static_cast<Pair *>(rq->requestor));
+  return pair && pair->fastLists();
+}
+
+}  // namespace
+
 void NeighborRfb::choose_build(int index, NeighRequest *rq)
 {
   Neighbor::choose_build(index, rq);
-  if (pair_build[index] != &NeighborRfb::granular_bin_no_newton) return;
-  // only the list of pair_style gran of liggghts-rfb, unless it asked for the stock build
-  if (!rq->pair || !rq->requestor) return;
-  const PairGranPaper *pair = dynamic_cast<PairGranPaper *>(static_cast<Pair *>(rq->requestor));
-  if (!pair || !pair->fastLists()) return;
-  pair_build[index] = static_cast<PairPtr>(&NeighborRfb::granularBlocksNoNewton);
+  // which build runs is asked at every build (granularBlocksNoNewton): init keeps the builds it
+  // chose when the requests of a new run look the same, and a new pair_style gran (its lists
+  // keyword changed) can take the old one's address
+  if (pair_build[index] == &NeighborRfb::granular_bin_no_newton)
+    pair_build[index] = static_cast<PairPtr>(&NeighborRfb::granularBlocksNoNewton);
 }
 
 bool NeighborRfb::blocksApply() const
@@ -114,6 +125,12 @@ void NeighborRfb::buildStencilTable(const NeighList *list)
 
 void NeighborRfb::granularBlocksNoNewton(NeighList *list)
 {
+  // another granular list, or lists stock: LIGGGHTS' own build
+  const NeighRequest *rq = list->index >= 0 && list->index < old_nrequest ? old_requests[list->index] : nullptr;
+  if (!fastListsRequested(rq)) {
+    granular_bin_no_newton(list);
+    return;
+  }
   if (!blocksApply()) {
     stockBuilds_++;
     granular_bin_no_newton(list);

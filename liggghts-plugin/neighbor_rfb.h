@@ -4,8 +4,8 @@
 
    Why: in the coupled bed the lists are rebuilt whenever the fastest particle has moved half the
    skin, so as often per simulated second at any DEM step; LIGGGHTS' build
-   (Neighbor::granular_bin_no_newton) was 17-27 % of a coupled run's samples, more than the contact
-   loop (docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds). Its bins are half the
+   (Neighbor::granular_bin_no_newton) was 17-21 % of a coupled run's perf samples, more than the
+   contact loop (docs/work-precision.md#in-the-coupled-bed-the-neighbour-builds). Its bins are half the
    cutoff wide, so every atom visits a stencil of up to 125 bins, most of them empty, and walks
    each bin's linked list, skipping the half of the atoms that precede it.
 
@@ -18,8 +18,8 @@
    contact flags and its contact history come out the same, entry for entry, so the pair loop sums
    in the same order and the trajectories are the same to the bit
    (tests/integration/test_pair_gran_paper.cpp). A build it does not cover (type or group
-   exclusions, neigh_modify include, a box too small for unique stencil offsets, an atom outside
-   the bins) runs the stock build; `pair_style gran ... lists stock` asks for the stock build. */
+   exclusions, neigh_modify include, 2d or triclinic boxes, a box too small for unique stencil
+   offsets, an atom outside the bins) runs the stock build; `pair_style gran ... lists stock` asks for the stock build. */
 
 #ifndef RFB_NEIGHBOR_RFB_H
 #define RFB_NEIGHBOR_RFB_H
@@ -34,8 +34,8 @@ class NeighborRfb : public Neighbor {
  public:
   explicit NeighborRfb(class LAMMPS *);
 
-  // Builds of the granular list by this class and by the stock function it stands in for, for
-  // tests and benchmarks.
+  // Builds of pair_style gran's list (lists fast) by this class, and by the stock function where
+  // this class does not apply, for tests and benchmarks (lists stock counts in neither).
   bigint fastBuilds() const { return fastBuilds_; }
   bigint stockBuilds() const { return stockBuilds_; }
 

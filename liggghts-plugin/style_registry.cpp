@@ -81,15 +81,28 @@ void registerStyles(LAMMPS* lmp)
     (*map)["wall/gran/turning"] = &createFix<LAMMPS_NS::FixWallGranTurning>;
     // pair_style gran with the paper kernel: the stock style's name, which LIGGGHTS' fixes look for
     if (lmp->force && lmp->force->pair_map) (*lmp->force->pair_map)["gran"] = &createPair<LAMMPS_NS::PairGranPaper>;
-    // the Neighbor with the faster granular build, while the instance's own is as its constructor
-    // left it (just made, or made again by `clear`): no list, no request now or from a past run,
-    // never built (ncalls is not set before init, so it cannot tell); every other object reaches
-    // it through lmp->neighbor, which Pointers holds by reference
+    // the Neighbor with the faster granular build, while the instance's own has no list, no
+    // request now or from a past run and was never built (just made, or made again by `clear`;
+    // ncalls is not set before init, so it cannot tell). Its public settings come along: Update's
+    // constructor set the skin of the units after the Neighbor was made (LAMMPS::create), and a
+    // host may have run a neighbor command; the protected ones (neigh_modify binsize, exclude,
+    // include) cannot be read here, so register before any neigh_modify (style_registry.h). Every
+    // other object reaches it through lmp->neighbor, which Pointers holds by reference.
     LAMMPS_NS::Neighbor*& neighbor = lmp->neighbor;
     if (neighbor && !dynamic_cast<LAMMPS_NS::NeighborRfb*>(neighbor) && neighbor->nlist == 0 &&
         neighbor->nrequest == 0 && neighbor->old_nrequest == 0 && neighbor->ago == -1) {
-        delete neighbor;
-        neighbor = new LAMMPS_NS::NeighborRfb(lmp);
+        LAMMPS_NS::Neighbor* stock = neighbor;
+        auto* ours = new LAMMPS_NS::NeighborRfb(lmp);
+        ours->style = stock->style;
+        ours->every = stock->every;
+        ours->delay = stock->delay;
+        ours->contactDistanceFactor = stock->contactDistanceFactor;
+        ours->dist_check = stock->dist_check;
+        ours->pgsize = stock->pgsize;
+        ours->oneatom = stock->oneatom;
+        ours->skin = stock->skin;
+        delete stock;
+        neighbor = ours;
     }
 }
 

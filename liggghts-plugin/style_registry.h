@@ -13,7 +13,10 @@ class LAMMPS;
 
 namespace rfb {
 
-// Adds every style of this plugin to lmp's current style tables. Idempotent.
+// Adds every style of this plugin to lmp's current style tables, and puts liggghts-rfb's
+// Neighbor (neighbor_rfb.h) in place of the instance's own while that one has built nothing.
+// Idempotent. Call it before the input's first neigh_modify: that command's settings are not
+// carried over to the new Neighbor (the neighbor command's and the units' skin are).
 void registerStyles(LAMMPS_NS::LAMMPS* lmp);
 
 // True when lmp's current Modify knows our styles.

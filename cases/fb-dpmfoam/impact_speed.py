@@ -12,6 +12,9 @@ import re
 import numpy as np
 from scipy.spatial import cKDTree
 
+from rfbcoating.openfoam import coupling_value
+from rfbcoating.runs import dem_clock
+
 DT, D = 1.5e-5, 0.002
 
 
@@ -33,7 +36,9 @@ def main():
     a = ap.parse_args()
     files = sorted((p for p in glob.glob(os.path.join(a.run, "VTK-particles", "particles_*.txt")) if re.search(r"_(\d+)\.txt$", p)),
                    key=lambda p: int(re.findall(r"_(\d+)\.txt$", p)[0]))
-    files = [p for p in files if a.t0 <= int(re.findall(r"_(\d+)\.txt$", p)[0]) * DT <= a.t1][::a.every]
+    # LIGGGHTS' clock at a dump's step (not step x DT when the run's DEM step is not its bed's)
+    dem_time = dem_clock(a.run, coupling_value(a.run, "demTimeStep") or DT)
+    files = [p for p in files if a.t0 <= dem_time(int(re.findall(r"_(\d+)\.txt$", p)[0])) <= a.t1][::a.every]
     speeds, pspeed = [], []
     for p in files:
         b = read_dump(p)

@@ -43,6 +43,8 @@ from scipy.spatial import cKDTree
 
 from rfbcoating import circulation, coating, results
 from rfbcoating import params as paper_params
+from rfbcoating.openfoam import coupling_value
+from rfbcoating.runs import dem_clock
 
 DEM_STEP = 1.5e-5
 
@@ -112,6 +114,8 @@ def liggghts_samples(run, clock_origin):
     if not files:
         raise PostError("%s: no VTK-particles/particles_*.txt" % run)
     files.sort(key=lambda p: int(re.findall(r"_(\d+)\.txt$", p)[0]))
+    # LIGGGHTS' clock at a dump's step (not step x dt when the run's DEM step is not its bed's)
+    dem_time = dem_clock(run, coupling_value(run, "demTimeStep") or DEM_STEP)
     times, frames, ids, cm_exact = [], [], None, []
     for p in files:
         with open(p) as f:
@@ -123,7 +127,7 @@ def liggghts_samples(run, clock_origin):
             ids = data[:, cols.index("id")].astype(np.int64)
         elif not np.array_equal(ids, data[:, cols.index("id")]):
             raise PostError("%s: another set of particle ids than the first dump" % p)
-        times.append(int(lines[1]) * DEM_STEP - clock_origin)
+        times.append(dem_time(int(lines[1])) - clock_origin)
         frames.append(data[:, [cols.index("x"), cols.index("y"), cols.index("z")]])
         cm_exact.append(data[:, cols.index("f_spray[1]")] if "f_spray[1]" in cols else np.zeros(len(ids)))
     return np.array(times), np.array(frames), ids, np.array(cm_exact)

@@ -95,9 +95,19 @@ def dem_clock(run, dt):
     spun-up bed's step count, made at the paper's DEM step, with its own (--dem-dt, --kn and the
     fast and accurate presets set another). Anchored on the first row of the run's
     postProcessing/coating.csv (fix spray/coating writes LIGGGHTS' step and time): time = t_0 +
-    (step - step_0) dt. Without that file or row, step x dt (right when the step never changed)."""
+    (step - step_0) dt. Without that file or row, on the first particle dump, at the coupled run's
+    start, whose time is couplingProperties' clockOrigin (to within a DEM step); without those,
+    step x dt (right when the step never changed)."""
+    import re
     cols = read_fix_coating(os.path.join(run, "postProcessing", "coating.csv"))
     if cols is None:
+        folder = os.path.join(run, "VTK-particles")
+        steps = [int(m.group(1)) for f in (os.listdir(folder) if os.path.isdir(folder) else [])
+                 for m in [re.fullmatch(r"particles_(\d+)\.txt", f)] if m]
+        origin = coupling_value(run, "clockOrigin") if steps else None
+        if origin is not None:
+            first = min(steps)
+            return lambda step: origin + (step - first) * dt
         return lambda step: step * dt
     step0, time0 = int(round(float(cols["step"][0]))), float(cols["time"][0])
     return lambda step: time0 + (step - step0) * dt

@@ -92,7 +92,9 @@ TEST(LiggghtsAbi, header_class_sizes_match_the_library)
     // the library's own Neighbor, before registerStyles puts liggghts-rfb's (a class derived from
     // it, neighbor_rfb.h, which relies on this layout) in its place
     const std::size_t libraryNeighbor = allocatedSize(lmp->neighbor);
+    const double unitsSkin = lmp->neighbor->skin;  // set by Update's constructor (lj units: 0.3)
     rfb::registerStyles(lmp);
+    EXPECT_EQ(lmp->neighbor->skin, unitsSkin) << "the swap keeps the skin Update set";
     lmp->input->one("atom_style granular");
     lmp->input->one("region box block -1 1 -1 1 -1 1 units box");
     lmp->input->one("create_box 1 box");

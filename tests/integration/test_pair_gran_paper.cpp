@@ -177,6 +177,23 @@ TEST(PairGranPaper, neighbour_build_gives_the_stock_lists_entry_for_entry)
 }
 
 
+TEST(PairGranPaper, lists_keyword_holds_from_run_to_run)
+{
+    // A new pair_style between runs (the same requests for init, maybe the same address): the
+    // build follows its lists keyword each time.
+    LiggghtsSession session;
+    makePile(session, true);
+    session.command("run 500");
+    const auto fast = neighbor(session)->fastBuilds();
+    EXPECT_GE(fast, 2);
+    session.commands({"pair_style gran model hooke/stiffness tangential history absolute_damping on lists stock",
+                      "pair_coeff * *", "run 500"});
+    EXPECT_EQ(neighbor(session)->fastBuilds(), fast) << "lists stock: LIGGGHTS' build";
+    session.commands({paperKernel, "pair_coeff * *", "run 500"});
+    EXPECT_GT(neighbor(session)->fastBuilds(), fast) << "lists fast again";
+    EXPECT_EQ(neighbor(session)->stockBuilds(), 0);
+}
+
 TEST(PairGranPaper, same_bed_without_absolute_damping)
 {
     LiggghtsSession stock, paper;

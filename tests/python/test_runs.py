@@ -84,7 +84,18 @@ class DemClock(unittest.TestCase):
             self.assertAlmostEqual(clock(133333 + 10000), 2.474, delta=1e-9)
             self.assertGreater(abs(133333 * 4.74e-5 - 2.0), 4.3)  # what step x dt had made of it
 
-    def test_without_the_fix_output_step_times_dt(self):
+    def test_without_the_fix_output_the_first_dump_is_the_clock_origin(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            run = run_folder(tmp, "        clockOrigin     2.0;\n")
+            os.makedirs(os.path.join(run, "VTK-particles"))
+            for step in (134000, 133333):
+                open(os.path.join(run, "VTK-particles", f"particles_{step}.txt"), "w").close()
+            open(os.path.join(run, "VTK-particles", "particles_final.txt"), "w").close()
+            clock = runs.dem_clock(run, 4.74e-5)
+            self.assertEqual(clock(133333), 2.0)
+            self.assertAlmostEqual(clock(134000), 2.0 + 667 * 4.74e-5, delta=1e-12)
+
+    def test_without_fix_output_or_dumps_step_times_dt(self):
         with tempfile.TemporaryDirectory() as tmp:
             self.assertEqual(runs.dem_clock(tmp, 1.5e-5)(2000), 2000 * 1.5e-5)
 
