@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "atom.h"
 #include "force.h"
 #include "lammps.h"
 #include "liggghts_session.h"
@@ -176,6 +177,47 @@ TEST(PairGranPaper, neighbour_build_gives_the_stock_lists_entry_for_entry)
     EXPECT_GE(neighbor(paper)->fastBuilds(), 10);
 }
 
+
+TEST(PairGranPaper, neighbour_build_across_periodic_faces_gives_the_stock_lists)
+{
+    // A layer periodic in x and y, filled wall to wall (2.2 mm apart, so the pairs across the
+    // periodic faces are in the lists from the start), falling onto a floor at 10 G: neighbours
+    // that are periodic images (ghosts), compared with LIGGGHTS' build list for list.
+    auto layer = [](LiggghtsSession& session, const char* lists) {
+        session.paperSetup(0.011, "p p f");
+        session.commands({std::string("pair_style gran model hooke/stiffness tangential history absolute_damping on lists ") + lists,
+                          "pair_coeff * *"});
+        unsigned seed = 4242u;
+        auto uniform = [&seed]() { seed = seed * 1103515245u + 12345u; return (seed >> 8) / 16777216.0; };
+        int tag = 1;
+        for (int k = 0; k < 4; ++k)
+            for (int j = 0; j < 10; ++j)
+                for (int i = 0; i < 10; ++i)
+                    session.addParticle(tag++, {-0.0099 + 0.0022 * i, -0.0099 + 0.0022 * j, -0.0085 + 0.0024 * k},
+                                        {0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5), 0.6 * (uniform() - 0.5)});
+        session.commands({"fix floor all wall/gran model hooke/stiffness tangential history primitive type 2 zplane -0.0095 "
+                          "absolute_damping on",
+                          "fix integrate all nve/sphere", "fix grav all gravity 98.1 vector 0 0 -1"});
+    };
+    LiggghtsSession stock, paper;
+    layer(stock, "stock");
+    layer(paper, "fast");
+    for (int k = 0; k < 4; ++k) {
+        stock.command("run 500");
+        paper.command("run 500");
+        ASSERT_EQ(differences(state(stock), state(paper)), 0) << "after " << 500 * (k + 1) << " steps";
+        const auto a = listEntries(stock), b = listEntries(paper);
+        for (size_t t = 1; t < a.size(); ++t) ASSERT_EQ(a[t], b[t]) << "atom " << t << " after " << 500 * (k + 1) << " steps";
+    }
+    // ghosts: the local atoms' neighbours include indices beyond nlocal
+    LAMMPS_NS::NeighList* list = kernel(paper)->list;
+    int ghosts = 0;
+    for (int ii = 0; ii < list->inum; ++ii)
+        for (int m = 0; m < list->numneigh[list->ilist[ii]]; ++m) ghosts += list->firstneigh[list->ilist[ii]][m] >= paper.lmp->atom->nlocal;
+    EXPECT_GT(ghosts, 20) << "pairs across the periodic faces";
+    EXPECT_GE(neighbor(paper)->fastBuilds(), 4);
+    EXPECT_EQ(neighbor(stock)->fastBuilds(), 0);
+}
 
 TEST(PairGranPaper, lists_keyword_holds_from_run_to_run)
 {
