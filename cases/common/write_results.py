@@ -25,7 +25,7 @@ import sys
 import numpy as np
 
 from rfbcoating import bed, circulation, coating, params, results
-from rfbcoating.liggghts import dump_series, read_dump, read_snapshots
+from rfbcoating.liggghts import dump_series, read_dump
 from rfbcoating.openfoam import coupling_value, read_pressure_drop
 from rfbcoating.results import ResultsError
 from rfbcoating.runs import dem_clock, read_fix_coating, read_run_info
@@ -53,20 +53,11 @@ def particle_dumps(run):
 
 
 def tracked(run, dem_time, clock_origin, period):
-    path = os.path.join(run, "VTK-particles", "tracked.txt")
-    steps, rows, ids = read_snapshots(path, minimum=0)
+    """(particles_cm rows, circulation rows, gap) of the run's tracked particles, on its clock."""
     gap = circulation.default_gap(period)
-    if len(steps) < 2:
-        # a run shorter than two samples (one every trackEvery DEM steps) has no circulation
-        # interval: its samples are kept, circulation.csv is empty, and the driver says so
-        print("write_results.py: %s: %d complete snapshot(s) of the tracked particles, too short a run for "
-              "a circulation interval: circulation.csv is empty" % (path, len(steps)), file=sys.stderr)
-        if not steps:
-            return [], [], gap
-    times = clock(np.array([dem_time(s) for s in steps]), clock_origin)
-    cms = np.array(rows)
-    intervals = circulation.interval_rows(times, cms, ids, gap) if len(steps) >= 2 else []
-    return coating.particles_rows(times, ids, cms), intervals, gap
+    cm_rows, interval_rows = circulation.tracked_rows(os.path.join(run, "VTK-particles", "tracked.txt"),
+                                                      lambda step: clock(dem_time(step), clock_origin), gap)
+    return cm_rows, interval_rows, gap
 
 
 def rfb_bed(run, dumps, dem_time, clock_origin, coat_start, depth):

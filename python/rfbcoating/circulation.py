@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from .liggghts import read_snapshots
 from .liggghts import read_tracked  # noqa: F401  (the tracked particles' dump, for the estimator)
 
 DEFAULT_GAP = 0.01  # s, for a bed that does not turn
@@ -82,3 +83,22 @@ def interval_rows(times, cms, ids, gap=DEFAULT_GAP):
         p = passes(times, cms[:, j], gap)
         rows += [(int(i), float(b[0] - a[1])) for a, b in zip(p, p[1:])]
     return rows
+
+
+def tracked_rows(path, time_of_step, gap=DEFAULT_GAP):
+    """(particles_cm rows (time, id, cm), circulation rows (id, interval)) of rfb-results/1 from a
+    tracked-particle dump (time_of_step: a snapshot's step to its time on the run's clock). A run
+    shorter than two samples (one every trackEvery DEM steps) has no circulation interval: its
+    samples are kept, no interval is made, and it says so on stderr (no sample: no rows)."""
+    import sys
+    from . import coating
+    steps, rows, ids = read_snapshots(path, minimum=0)
+    if len(steps) < 2:
+        print("%s: %d complete snapshot(s) of the tracked particles, too short a run for a circulation "
+              "interval: circulation.csv is empty" % (path, len(steps)), file=sys.stderr)
+        if not steps:
+            return [], []
+    times = np.array([time_of_step(s) for s in steps], dtype=float)
+    cms = np.array(rows)
+    intervals = interval_rows(times, cms, ids, gap) if len(steps) >= 2 else []
+    return coating.particles_rows(times, ids, cms), intervals

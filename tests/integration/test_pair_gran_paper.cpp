@@ -25,6 +25,13 @@ const char* paperKernel = "pair_style gran model hooke/stiffness tangential hist
 const char* stockKernel =
     "pair_style gran model hooke/stiffness tangential history absolute_damping on kernel stock lists stock";
 
+// Uniform numbers in [0, 1) from a fixed seed (a linear congruential generator): the same beds on
+// every machine.
+struct Uniform {
+    unsigned seed;
+    double operator()() { seed = seed * 1103515245u + 12345u; return (seed >> 8) / 16777216.0; }
+};
+
 // The pile's five walls, the integrator and 10 G (again after read_restart: fixes are not kept).
 void pileBoxAndGravity(LiggghtsSession& session)
 {
@@ -53,8 +60,7 @@ void makePile(LiggghtsSession& session, bool paper, bool absoluteDamping = true)
                               (paper ? "" : " kernel stock lists stock"),
                           "pair_coeff * *"});
     }
-    unsigned seed = 777u;
-    auto uniform = [&seed]() { seed = seed * 1103515245u + 12345u; return (seed >> 8) / 16777216.0; };
+    Uniform uniform{777u};
     int tag = 1;
     for (int k = 0; k < 8; ++k)
         for (int j = 0; j < 6; ++j)
@@ -187,8 +193,7 @@ TEST(PairGranPaper, neighbour_build_across_periodic_faces_gives_the_stock_lists)
         session.paperSetup(0.011, "p p f");
         session.commands({std::string("pair_style gran model hooke/stiffness tangential history absolute_damping on lists ") + lists,
                           "pair_coeff * *"});
-        unsigned seed = 4242u;
-        auto uniform = [&seed]() { seed = seed * 1103515245u + 12345u; return (seed >> 8) / 16777216.0; };
+        Uniform uniform{4242u};
         int tag = 1;
         for (int k = 0; k < 4; ++k)
             for (int j = 0; j < 10; ++j)

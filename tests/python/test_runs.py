@@ -101,23 +101,22 @@ class DemClock(unittest.TestCase):
 
 
 class ShortRun(unittest.TestCase):
-    """write_results.tracked on a run shorter than two samples of the tracked particles: its one
-    sample kept, no circulation interval (it used to stop the driver with exit 2)."""
+    """rfbcoating.circulation.tracked_rows (write_results.py's particles_cm and circulation tables)
+    on a run shorter than two samples of the tracked particles: its one sample kept, no
+    circulation interval (it used to stop the driver with exit 2)."""
 
     def test_one_snapshot_gives_samples_and_no_interval(self):
-        import sys
-        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "common"))
-        import write_results
+        from rfbcoating.circulation import tracked_rows
         with tempfile.TemporaryDirectory() as tmp:
-            os.makedirs(os.path.join(tmp, "VTK-particles"))
-            with open(os.path.join(tmp, "VTK-particles", "tracked.txt"), "w") as f:
+            path = os.path.join(tmp, "tracked.txt")
+            with open(path, "w") as f:
                 f.write("ITEM: TIMESTEP\n133333\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\n"
                         "ITEM: ATOMS id f_spray[1]\n7 0\n3 0\n")
-            rows, intervals, _ = write_results.tracked(tmp, lambda step: 2.0 + (step - 133333) * 4.74e-5, 2.0, 0.155)
+            rows, intervals = tracked_rows(path, lambda step: (step - 133333) * 4.74e-5)
             self.assertEqual(rows, [(0.0, 3, 0.0), (0.0, 7, 0.0)])
             self.assertEqual(intervals, [])
-            open(os.path.join(tmp, "VTK-particles", "tracked.txt"), "w").close()
-            self.assertEqual(write_results.tracked(tmp, lambda step: 0.0, 2.0, 0.155)[:2], ([], []))
+            open(path, "w").close()
+            self.assertEqual(tracked_rows(path, lambda step: 0.0), ([], []))
 
 
 class BuildBin(unittest.TestCase):
