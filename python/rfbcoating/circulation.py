@@ -16,9 +16,11 @@ The samples come from the coupled cases' dump `tracked.txt` (read_tracked, from
 rfbcoating.liggghts), or from any (times, C_m) arrays. Command line: cases/common/circulation.py.
 """
 import math
+import sys
 
 import numpy as np
 
+from . import coating
 from .liggghts import read_snapshots
 from .liggghts import read_tracked  # noqa: F401  (the tracked particles' dump, for the estimator)
 
@@ -90,8 +92,6 @@ def tracked_rows(path, time_of_step, gap=DEFAULT_GAP):
     tracked-particle dump (time_of_step: a snapshot's step to its time on the run's clock). A run
     shorter than two samples (one every trackEvery DEM steps) has no circulation interval: its
     samples are kept, no interval is made, and it says so on stderr (no sample: no rows)."""
-    import sys
-    from . import coating
     steps, rows, ids = read_snapshots(path, minimum=0)
     if len(steps) < 2:
         print("%s: %d complete snapshot(s) of the tracked particles, too short a run for a circulation "

@@ -98,16 +98,14 @@ def dem_clock(run, dt):
     (step - step_0) dt. Without that file or row, on the first particle dump, at the coupled run's
     start, whose time is couplingProperties' clockOrigin (to within a DEM step); without those,
     step x dt (right when the step never changed)."""
-    import re
+    from .liggghts import dump_series
     cols = read_fix_coating(os.path.join(run, "postProcessing", "coating.csv"))
     if cols is None:
-        folder = os.path.join(run, "VTK-particles")
-        steps = [int(m.group(1)) for f in (os.listdir(folder) if os.path.isdir(folder) else [])
-                 for m in [re.fullmatch(r"particles_(\d+)\.txt", f)] if m]
-        origin = coupling_value(run, "clockOrigin") if steps else None
+        dumps = [s for s, p in dump_series(os.path.join(run, "VTK-particles", "particles_*.txt"))
+                 if "final" not in os.path.basename(p)]
+        origin = coupling_value(run, "clockOrigin") if dumps else None
         if origin is not None:
-            first = min(steps)
-            return lambda step: origin + (step - first) * dt
+            return lambda step: origin + (step - dumps[0]) * dt
         return lambda step: step * dt
     step0, time0 = int(round(float(cols["step"][0]))), float(cols["time"][0])
     return lambda step: time0 + (step - step0) * dt
