@@ -131,8 +131,9 @@ add_test(NAME work_precision_pipeline_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/work_precision.py --quick)
 set_tests_properties(work_precision_pipeline_quick PROPERTIES LABELS validation TIMEOUT 1800 RUN_SERIAL TRUE)
 
-# Cv beyond the simulated time (validation/cv_prediction.py); quick: the committed 5 s run predicted
-# from its own first 1.5 s (no run).
+# Cv beyond the simulated time (validation/cv_prediction.py); quick: each committed 5 s run of
+# Fig. 9 at 1.8 u_mf predicted from its own first 1.5 s, the band from their spread, the beds' mean
+# prediction against their mean (no run).
 add_test(NAME cv_prediction_from_a_short_run_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/cv_prediction.py --quick)
 set_tests_properties(cv_prediction_from_a_short_run_quick PROPERTIES LABELS validation TIMEOUT 600)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Cv beyond the simulated time: predict Cv(t) of a long coating run from the stationary part of a
-short one, with an uncertainty band, and check the prediction against a long run.
+short one, with an uncertainty band, and check the prediction against long runs.
 
 Model (renewal theory). Once the bed is stationary, each particle's coating mass is a renewal-
 reward process: passes through the spray zone at circulation intervals T, a dose D per pass. For
@@ -8,25 +8,36 @@ such a process the mean grows as t mu_D / mu_T and the variance as t Var(D - (mu
 so Cv(t)^2 = A / t at long times, A = mu_T Var(D - (mu_D/mu_T) T) / mu_D^2, the correlation of D
 and T included. The start (every C_m zero, the first entry delayed) shifts the time:
     Cv(t)^2 = A / (t + t0).
-A and t0 are fitted on the short run's Cv(t) over coating times [w, end of the short run] for
-several window starts w (samples every 0.05 s, about half a circulation time, so that they are
-not one correlated sample); the band is the 2.5-97.5 % range of the prediction over the fits'
-covariances, joined over the windows, and widened to +-2 noise floors of Cv: the run-to-run spread
-of Cv(t) that validation/work_precision.py measured over three seeds (a single run of a chaotic bed
-is one draw; the fits' covariance knows nothing of that). A of the fit is compared with A from the tracked
-particles' passes (rfbcoating.circulation), the renewal theory's own value.
+A and t0 are fitted on a run's Cv(t) over coating times [w, --until] for several window starts w
+(samples every 0.05 s, about half a circulation time, so that they are not one correlated sample);
+the prediction is the median over the windows.
 
-Default check: the committed 5 s run of Fig. 9 at 1.8 u_mf (validation/results/paper/fig09.csv,
-seed 1) predicted from (a) its own first 1.5 s of coating and (b) an independent run of the same
-case made here (cases/rfb-reduced, 1.8 s, made when missing) from another bed, seed 2 of the
-figures' beds (validation/paper/paper_runs.seed_bed), with the same spray cone: a run from the
-same bed would repeat the long run's first 1.8 s to the bit. Asserted: Cv at 5 s within 10 % of the long
-run's, for (b). Results: validation/results/cv_prediction/ (CSV, JSON with the command, commit and
-date, PNG).
+The band is measured, not assumed. A single run of a chaotic bed is one draw, and the fits'
+covariance knows nothing of that: two beds of the same case differ at 1.5 s by several noise
+floors. So every bed of the committed 5 s runs of Fig. 9 at 1.8 u_mf (validation/results/paper/
+fig09.csv, seeds 1..N, N >= 2; three today) is predicted from its own first --until s, and the
+sample standard deviation of those N predictions, relative to their mean, is the spread of a
+single-run prediction. A single run's band: the fits' 2.5-97.5 % range over their covariances,
+joined over the windows, widened to +-2 spreads. The beds' mean prediction: +-2 spreads / sqrt(N).
+A of the fit is compared with A from the tracked particles' passes (rfbcoating.circulation), the
+renewal theory's own value.
+
+Asserted, on the committed runs (the quick mode too):
+  - the beds' mean prediction of Cv at --to against the beds' mean measured Cv there, within two
+    standard errors of their difference, 2 sqrt(s_pred^2 + s_meas^2) / sqrt(N), s_pred and s_meas
+    the beds' sample standard deviations of the predicted and of the measured Cv at --to;
+  - every bed's measured Cv at --to inside its own single-run band.
+Full mode, besides: a short run made here (cases/rfb-reduced, 1.8 s, made when missing) from the
+seed-2 bed with the figures' spray cone (validation/paper/paper_runs.seed_bed), the way a user
+would predict: its measured Cv at --to (the beds' mean) inside its single-run band. Its first
+1.8 s repeat Fig. 9's seed-2 run to the bit when the solver is the same, so it also shows whether
+the committed runs are reproduced here (its Cv against seed 2's at the samples both hold is
+reported, not asserted: fig09.csv keeps 6 digits).
+Results: validation/results/cv_prediction/ (CSV, JSON with the command, commit and date, PNG).
 
   validation/cv_prediction.py [--quick] [--short-run DIR] [--until 1.5] [--to 5]
 
---quick (ctest, label validation): (a) only, no run."""
+--quick (ctest, label validation): the committed runs only, no run."""
 import argparse
 import csv
 import datetime
@@ -50,19 +61,26 @@ LONG = os.path.join(ROOT, "validation", "results", "paper", "fig09.csv")
 SHORT_RUN = os.path.join(ROOT, "validation", "run", "cv-prediction", "rfb-G10-1.8umf-1.8s-seed2")
 WINDOWS = (0.3, 0.5, 0.75)  # s of coating: where the fits start
 SPACING = 0.05  # s between the fitted samples
-TOLERANCE = 0.10  # relative, Cv at the end of the long run
 
 
 def model(t, a, t0):
     return np.sqrt(a / (t + t0))
 
 
-def long_series():
-    # seed 1 (the driver's default bed; the file has a seed column since Fig. 9 runs several)
-    rows = [r for r in csv.DictReader(open(LONG)) if r["u0_over_umf"] == "1.8" and r.get("seed", "1") == "1"]
-    if not rows:
-        sys.exit(f"cv_prediction.py: {LONG}: no rows of u0_over_umf 1.8")
-    return np.array([float(r["time"]) for r in rows]), np.array([float(r["cv"]) for r in rows])
+def long_runs():
+    """{seed: (coating time, Cv)} of the committed 5 s runs at 1.8 u_mf, every seed of the file."""
+    try:
+        with open(LONG, newline="") as f:
+            rows = [r for r in csv.DictReader(f) if r.get("u0_over_umf") == "1.8"]
+    except OSError as e:
+        sys.exit(f"cv_prediction.py: cannot read the committed 5 s runs {LONG}: {e.strerror} "
+                 "(validation/paper/fig09_cv_gas_velocity.py makes them)")
+    beds = {}
+    for r in rows:
+        beds.setdefault(int(r.get("seed") or 1), []).append((float(r["time"]), float(r["cv"])))
+    if len(beds) < 2:
+        sys.exit(f"cv_prediction.py: {LONG}: {len(beds)} bed(s) at u0_over_umf 1.8; the band needs the spread of at least 2")
+    return {k: (np.array([t for t, _ in v]), np.array([c for _, c in v])) for k, v in sorted(beds.items())}
 
 
 def short_run(folder):
@@ -132,15 +150,6 @@ def predict(t, cv, until, grid, rng):
     return fits, central, np.percentile(joined, 2.5, axis=0), np.percentile(joined, 97.5, axis=0)
 
 
-def noise_floor():
-    """Cv's run-to-run relative spread (validation/results/work_precision/work_precision.json)."""
-    path = os.path.join(ROOT, "validation", "results", "work_precision", "work_precision.json")
-    try:
-        return float(json.load(open(path))["noise_floor"]["cv"]), os.path.relpath(path, ROOT)
-    except (OSError, KeyError, ValueError):
-        return 0.0, "none (no work_precision.json)"
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true")
@@ -151,50 +160,102 @@ def main():
     if not (max(WINDOWS) + 4 * SPACING < a.until < a.to):
         sys.exit(f"cv_prediction.py: need {max(WINDOWS) + 4 * SPACING:g} < --until < --to")
     rng = np.random.default_rng(1)
-    tl, cvl = long_series()
-    if tl[-1] < a.to - 0.01:
-        sys.exit(f"cv_prediction.py: the long run ends at {tl[-1]:.3f} s of coating, before --to {a.to} s")
+    beds = long_runs()
+    for k, (tl, _) in beds.items():
+        if tl[-1] < a.to - 0.01:
+            sys.exit(f"cv_prediction.py: {LONG}: seed {k} ends at {tl[-1]:.3f} s of coating, before --to {a.to} s")
     grid = np.linspace(a.until, a.to, 36)
-    floor, floor_source = noise_floor()
-    measured = np.interp(grid, tl, cvl)
-    cases = {"own first part": (tl[tl <= a.until + 1e-9], cvl[tl <= a.until + 1e-9], None)}
+    n = len(beds)
+
+    # every bed predicted from its own first part: the spread of a single-run prediction
+    own = {}
+    for k, (tl, cvl) in beds.items():
+        pick = tl <= a.until + 1e-9
+        own[k] = (tl[pick], cvl[pick]) + predict(tl[pick], cvl[pick], a.until, grid, rng)
+    centrals = np.array([own[k][3] for k in beds])
+    measured = np.array([np.interp(grid, *beds[k]) for k in beds])
+    mean_pred, mean_meas = centrals.mean(axis=0), measured.mean(axis=0)
+    spread = centrals.std(axis=0, ddof=1) / mean_pred  # relative, per time
+    s_meas = measured.std(axis=0, ddof=1)
+
+    def band(central, lo, hi):
+        return np.minimum(lo, central * (1 - 2 * spread)), np.maximum(hi, central * (1 + 2 * spread))
+
+    out_rows, report, failures = [], {"beds": {}}, []
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    greys = ("0.15", "0.4", "0.6", "0.75")
+    for (k, (tl, cvl)), grey in zip(beds.items(), greys * n):
+        ax.plot(tl, cvl, color=grey, lw=0.9, label=f"5 s run, seed {k} (Fig. 9, 1.8 u_mf)")
+
+    def record(name, central, lo, hi, meas, fits, colour, single=True, fill=True):
+        """The entry of one prediction; a single run's is checked against its band (a mean's band
+        is no test of the mean: its difference against its standard error is, below)."""
+        entry = {"fits": fits, "cv_predicted_end": float(central[-1]), "band_end": [float(lo[-1]), float(hi[-1])],
+                 "cv_measured_end": float(meas[-1]), "error_end": float(central[-1] / meas[-1] - 1),
+                 "share_of_times_inside_band": float(np.mean((meas >= lo) & (meas <= hi))),
+                 "rms_relative_error": float(np.sqrt(np.mean((central / meas - 1) ** 2)))}
+        for g, c, l, h, m in zip(grid, central, lo, hi, meas):
+            out_rows.append([name, f"{g:.4g}", f"{c:.6g}", f"{l:.6g}", f"{h:.6g}", f"{m:.6g}"])
+        ax.plot(grid, central, color=colour, ls="--" if single else "-", lw=0.9 if single else 1.6,
+                label=f"predicted from {name} (to {a.until:g} s)")
+        if fill:  # one single-run band shown, and the mean's: the rest overlap it
+            ax.fill_between(grid, lo, hi, color=colour, alpha=0.12 if single else 0.3,
+                            label=f"band of {name}")
+        print(f"cv_prediction: {name}: Cv at {a.to:g} s predicted {central[-1]:.4f} [{lo[-1]:.4f}, {hi[-1]:.4f}], "
+              f"measured {meas[-1]:.4f} ({100 * entry['error_end']:+.1f} %); measured inside the band at "
+              f"{100 * entry['share_of_times_inside_band']:.0f} % of the times")
+        if single and not (lo[-1] <= meas[-1] <= hi[-1]):
+            failures.append(f"{name}: the measured Cv at {a.to:g} s, {meas[-1]:.4f}, is outside its band "
+                            f"[{lo[-1]:.4f}, {hi[-1]:.4f}]")
+        return entry
+
+    colours = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
+    for (k, (t, cv, fits, central, lo, hi)), m, colour in zip(own.items(), measured, colours * n):
+        report["beds"][str(k)] = record(f"seed {k}'s first part", central, *band(central, lo, hi), m, fits, colour,
+                                        fill=k == min(beds))
+
+    # the beds' mean prediction against their mean measured Cv
+    half = 2 * spread * mean_pred / math.sqrt(n)
+    tolerance = 2 * math.sqrt((spread[-1] * mean_pred[-1]) ** 2 + s_meas[-1] ** 2) / math.sqrt(n)
+    report["mean of the beds"] = record(f"the {n} beds' mean", mean_pred, mean_pred - half, mean_pred + half,
+                                        mean_meas, None, "tab:red", single=False)
+    report["mean of the beds"].update({"difference_end": float(mean_pred[-1] - mean_meas[-1]),
+                                       "tolerance_end": tolerance})
+    if abs(mean_pred[-1] - mean_meas[-1]) > tolerance:
+        failures.append(f"the {n} beds' mean prediction of Cv at {a.to:g} s, {mean_pred[-1]:.4f}, is "
+                        f"{mean_pred[-1] - mean_meas[-1]:+.4f} from their mean measured {mean_meas[-1]:.4f}: more than "
+                        f"two standard errors of the difference ({tolerance:.4f})")
+    print(f"cv_prediction: spread of a single run's prediction at {a.to:g} s: {100 * spread[-1]:.1f} % "
+          f"({n} beds); of the measured Cv: {100 * s_meas[-1] / mean_meas[-1]:.1f} %; the mean's difference "
+          f"{mean_pred[-1] - mean_meas[-1]:+.4f}, tolerance {tolerance:.4f}")
+
     if not a.quick:
         ts, cvs, res = short_run(a.short_run)
         if ts[-1] < a.until - 0.01:
             sys.exit(f"cv_prediction.py: {a.short_run} holds {ts[-1]:.3f} s of coating, less than --until {a.until}")
-        cases["independent run"] = (ts, cvs, res)
-    out_rows, report, failures = [], {}, []
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(tl, cvl, color="k", lw=1.2, label="5 s run (Fig. 9, 1.8 u_mf)")
-    for (name, (t, cv, res)), colour in zip(cases.items(), ("tab:blue", "tab:orange")):
-        fits, central, lo, hi = predict(t, cv, a.until, grid, rng)
-        lo, hi = np.minimum(lo, central * (1 - 2 * floor)), np.maximum(hi, central * (1 + 2 * floor))
-        err_end = float(central[-1] / measured[-1] - 1)
-        inside = float(np.mean((measured >= lo) & (measured <= hi)))
-        entry = {"fits": fits, "cv_predicted_end": float(central[-1]), "band_end": [float(lo[-1]), float(hi[-1])],
-                 "cv_measured_end": float(measured[-1]), "error_end": err_end, "share_of_times_inside_band": inside,
-                 "rms_relative_error": float(np.sqrt(np.mean((central / measured - 1) ** 2)))}
-        if res is not None:
-            entry["A_renewal_from_passes"], entry["passes"] = renewal_a(res)
-            entry["cv_at_until_short_vs_long"] = float(np.interp(a.until, t, cv) / np.interp(a.until, tl, cvl) - 1)
-        report[name] = entry
-        for g, c, l, h, m in zip(grid, central, lo, hi, measured):
-            out_rows.append([name, f"{g:.4g}", f"{c:.6g}", f"{l:.6g}", f"{h:.6g}", f"{m:.6g}"])
-        ax.plot(t[t >= 0], cv[t >= 0], color=colour, lw=0.8, alpha=0.7)
-        ax.plot(grid, central, color=colour, ls="--", label=f"predicted from {name} (to {a.until:g} s)")
-        ax.fill_between(grid, lo, hi, color=colour, alpha=0.2)
-        print(f"cv_prediction: {name}: Cv at {a.to:g} s predicted {central[-1]:.4f} [{lo[-1]:.4f}, {hi[-1]:.4f}], "
-              f"measured {measured[-1]:.4f} ({100 * err_end:+.1f} %); measured inside the band at {100 * inside:.0f} % of the times"
-              + (f"; A fitted {np.median([f['A'] for f in fits]):.3f}, from the passes {entry['A_renewal_from_passes']:.3f}"
-                 f" ({entry['passes']} passes)" if res is not None else ""))
-    checked = "independent run" if "independent run" in report else "own first part"
-    if abs(report[checked]["error_end"]) > TOLERANCE:
-        failures.append(f"{checked}: Cv at {a.to:g} s off by {100 * report[checked]['error_end']:+.1f} % (> {100 * TOLERANCE:.0f} %)")
+        fits, central, lo, hi = predict(ts, cvs, a.until, grid, rng)
+        entry = record("a run made here (seed-2 bed, 1.8 s)", central, *band(central, lo, hi), mean_meas, fits, "tab:orange")
+        entry["A_renewal_from_passes"], entry["passes"] = renewal_a(res)
+        if 2 in beds:
+            # at the samples both series hold (fig09.csv keeps fewer), up to --until: 0 to its 6 digits
+            # when the run here repeats the committed one
+            tb, cb = beds[2]
+            both, ib, ih = np.intersect1d(np.round(tb, 6), np.round(ts, 6), return_indices=True)
+            keep = both <= a.until + 1e-9
+            entry["cv_vs_seed2_max_relative"] = float(np.max(np.abs(cvs[ih][keep] / cb[ib][keep] - 1))) if keep.any() else math.nan
+            entry["cv_vs_seed2_samples"] = int(keep.sum())
+        report["run made here"] = entry
+        ax.plot(ts[ts >= 0], cvs[ts >= 0], color="tab:orange", lw=0.8, alpha=0.7)
+        print(f"cv_prediction: the run made here: A fitted {np.median([f['A'] for f in fits]):.3f} s, from the "
+              f"passes {entry['A_renewal_from_passes']:.3f} s ({entry['passes']} passes)"
+              + (f"; its Cv against seed 2's committed one: at most {entry['cv_vs_seed2_max_relative']:.1e} relative "
+                 f"at the {entry['cv_vs_seed2_samples']} samples both hold" if 2 in beds else ""))
+
     ax.set_xlabel("coating time (s)")
     ax.set_ylabel("Cv of C_m (eq. 19)")
     ax.set_ylim(0, 1.2)
     ax.axvline(a.until, color="0.6", ls=":", lw=1)
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6)
     ax.set_title("Cv beyond the simulated time: Cv^2 = A / (t + t0)", fontsize=9)
     fig.tight_layout()
     out = os.path.join(ROOT, "validation", "run", "cv-prediction-quick") if a.quick else \
@@ -209,10 +270,10 @@ def main():
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
                "commit": commit or "unknown", "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION,
-               "until_s": a.until, "to_s": a.to,
-               "simulated_time_saved": 1 - (a.until + 0.3) / (a.to + 0.3), "tolerance": TOLERANCE,
-               "band_noise_floor": {"cv": floor, "source": floor_source}, "predictions": report,
-               "passed": not failures}
+               "until_s": a.until, "to_s": a.to, "beds": n,
+               "simulated_time_saved": 1 - (a.until + 0.3) / (a.to + 0.3),
+               "prediction_spread_end": float(spread[-1]), "measured_spread_end": float(s_meas[-1] / mean_meas[-1]),
+               "predictions": report, "failures": failures, "passed": not failures}
     with open(os.path.join(out, "cv_prediction.json.tmp"), "w") as f:
         json.dump(summary, f, indent=1)
     os.replace(os.path.join(out, "cv_prediction.json.tmp"), os.path.join(out, "cv_prediction.json"))
