@@ -137,6 +137,11 @@ set_tests_properties(work_precision_pipeline_quick PROPERTIES LABELS validation 
 add_test(NAME cv_prediction_from_a_short_run_quick
   COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/cv_prediction.py --quick)
 set_tests_properties(cv_prediction_from_a_short_run_quick PROPERTIES LABELS validation TIMEOUT 600)
+# The same check in the default suite: it reads only committed results (1 s, no run), and the
+# validation label is not in CI, where a failure of it went unseen (2026-12-25).
+add_test(NAME cv_prediction_of_the_committed_runs
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/validation/cv_prediction.py --quick)
+set_tests_properties(cv_prediction_of_the_committed_runs PROPERTIES TIMEOUT 120)
 
 # The guards' cost per step in instructions (validation/guard_overhead.py, valgrind callgrind):
 # each below 1 % of a CFD step; quick: 4 and 8 CFD steps.

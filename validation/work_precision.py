@@ -23,10 +23,12 @@ script (two runs at a time on the 2 cores; CPU time is what such sharing disturb
 The fast preset's candidates (PRESET_CANDIDATES, chosen by hand: the paper's point, the numerics
 points cheaper than it but for those with 8 radial cells, the fast point's neighbours) are run
 from all three beds too, and the presets are chosen from the errors of their mean
-quantities (presets()): one run's Cv wanders by more than the floor.
+quantities (presets()): one run's Cv wanders by more than the floor. The candidates that are one
+model (SAME_MODEL_PAIRS: with and without a 1 mm skin, which changes only the order of the sums)
+measure the noise of a three-bed mean (mean_noise()), reported beside the floor.
 
 Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table and the
-candidates' table,
+candidates' table with the noise of a three-bed mean,
 work_precision.json with the command, commit, date and run version, wp_<quantity>.png: cost
 against error with the Pareto front marked).
 Runs are reused when done (results/ and summary.txt of the run folder, same options and
@@ -198,13 +200,18 @@ def mean_quantities(qs):
     return mean
 
 
-def reference(qs):
-    """The mean of the reference runs, and the noise floor of each quantity (sample standard
-    deviation of the single runs' errors against that mean, with n/(n-1) for the mean they are in)."""
-    mean = mean_quantities(qs)
+def as_reference(mean):
+    """Quantities (of one run or a mean) in the form errors() takes as its reference."""
     ref = {"cv_t": mean["cv_series"][0], "cv": mean["cv_series"][1], "r": mean["profile"][0], "phi": mean["profile"][1]}
     for k in ("circ_paper", "circ_exact", "drop", "inner_radius"):
         ref[k] = mean[k]
+    return ref
+
+
+def reference(qs):
+    """The mean of the reference runs, and the noise floor of each quantity (sample standard
+    deviation of the single runs' errors against that mean, with n/(n-1) for the mean they are in)."""
+    ref = as_reference(mean_quantities(qs))
     n = len(qs)
     floor = {}
     if n > 1:
@@ -231,10 +238,11 @@ def failure_reason(name, seed, base):
     return "no log"
 
 
-def write_table(rows, floor, ref, path, candidates=()):
+def write_table(rows, floor, ref, path, candidates=(), noise=None):
     """The study as a Markdown table (docs/work-precision.md shows it): errors in per cent, bold
     when below the noise floor (not distinguishable from the reference); then the table of the
-    preset candidates over three beds, when there are any."""
+    preset candidates over three beds, when there are any, with the noise of a three-bed mean
+    (mean_noise) below it."""
     lines = table_lines(rows, floor)
     lines += ["", f"Reference values: circulation time {ref['circ_paper']:.3f} s (paper's estimator) / "
               f"{ref['circ_exact']:.3f} s (exact), bed drop {ref['drop']:.0f} Pa, inner radius "
@@ -243,6 +251,12 @@ def write_table(rows, floor, ref, path, candidates=()):
         lines += ["", "The fast preset's candidates over the three beds of the reference: the errors of their mean "
                   "quantities, the mean CPU time, the speed against the paper point's mean.", ""]
         lines += table_lines(candidates, floor)
+        if noise:
+            lines.append(f"| same-model three-bed means (RMS over {len(noise['pairs'])} pairs) | | | | "
+                         + " | ".join("%.1f" % (100 * noise["rms"][k]) for k in QUANTITIES) + " |")
+            lines += ["", "The last line: the RMS difference between the three-bed means of two points that are one "
+                      "model (" + ", ".join(f"{a} and {b}" for a, b in (p["points"] for p in noise["pairs"]))
+                      + ": the 1 mm skin changes only the order of the sums), the noise of a three-bed mean."]
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(path + ".tmp", path)
@@ -327,6 +341,35 @@ PRESET_CANDIDATES = ("paper", "dt3e-5", "soft-kn1250", "soft-kn500", "soft-kn300
                      "soft-kn500-steps6", "skin1mm", "soft-kn300-skin1mm", "soft-kn300-steps4",
                      "soft-kn300-steps4-skin1mm", "soft-kn300-steps6-skin1mm", "soft-kn500-skin1mm",
                      "soft-kn500-steps4", "soft-kn500-steps4-skin1mm")
+
+
+# Pairs of candidates that are one model: a 1 mm neighbour skin changes only the order of the sums
+# (the lists are rebuilt before a pair can touch unseen), so the two points' three-bed means differ
+# by the wander of a three-bed mean alone. That is the noise a candidate's three-bed error is read
+# against; the noise floor is a single run's.
+SAME_MODEL_PAIRS = (("paper", "skin1mm"), ("soft-kn300", "soft-kn300-skin1mm"),
+                    ("soft-kn300-steps4", "soft-kn300-steps4-skin1mm"), ("soft-kn500", "soft-kn500-skin1mm"),
+                    ("soft-kn500-steps4", "soft-kn500-steps4-skin1mm"))
+
+
+def mean_noise(done, seeds):
+    """Per SAME_MODEL_PAIRS pair whose six runs all finished, the difference of the two three-bed
+    means (errors(), the second as the reference), and their RMS over the pairs: the noise of a
+    three-bed mean, measured. {} with fewer than two beds or no complete pair."""
+    folders = {}
+    for (name, _, seed), folder in done:
+        folders[(name, seed)] = folder
+    pairs = []
+    for a, b in SAME_MODEL_PAIRS:
+        fs = [[folders.get((n, s)) for s in seeds] for n in (a, b)]
+        if len(seeds) < 2 or any(f is None for f in fs[0] + fs[1]):
+            continue
+        qa, qb = (mean_quantities([quantities(f) for f in group]) for group in fs)
+        pairs.append({"points": [a, b], "differences": errors(qa, as_reference(qb))})
+    if not pairs:
+        return {}
+    rms = {k: float(np.sqrt(np.mean([p["differences"][k] ** 2 for p in pairs]))) for k in QUANTITIES}
+    return {"pairs": pairs, "rms": rms}
 
 
 def presets(ok, floor, paper_cost, ref_costs):
@@ -440,6 +483,7 @@ def main():
     ok = [r for r in rows if not r["failed"]]
     paper_cost = add_ratios(rows, floor)
     candidates = candidate_rows(done, seeds, ref, floor, base)
+    noise = mean_noise(done, seeds)
     measured = [r for r in candidates if not r["failed"]]
     out = os.path.join(ROOT, "validation", "run", "work-precision-quick") if a.quick else \
         os.path.join(ROOT, "validation", "results", "work_precision")
@@ -454,7 +498,7 @@ def main():
     for k in QUANTITIES:
         if ok:
             plot(k, ok, floor, paper_cost, out, measured)
-    write_table(rows, floor, ref, os.path.join(out, "work_precision.md"), candidates)
+    write_table(rows, floor, ref, os.path.join(out, "work_precision.md"), candidates, noise)
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
                "commit": runs.git_commit(), "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION, "divided_voidage_version": runs.DIVIDED_VOIDAGE_VERSION,
                "end_s": end,
@@ -463,6 +507,7 @@ def main():
                              "cv_at_end": float(ref["cv"][-1])},
                "noise_floor": floor, "paper_cpu_s": paper_cost,
                "fronts": {k: [ok[i]["point"] for i in pareto([(r["cpu_s"], r[k]) for r in ok])] for k in QUANTITIES}}
+    summary["three_bed_mean_noise"] = noise
     summary["candidates_3_beds"] = [{k: r[k] for k in ["point", "options", "seeds", "failed"]
                                      + (["reason"] if r["failed"] else ["cpu_s", "speedup_vs_paper"] + QUANTITIES)}
                                     for r in candidates]

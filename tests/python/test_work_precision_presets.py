@@ -4,7 +4,8 @@ fast is the cheapest point of the numerics within two noise floors of the refere
 is, the cheapest point cheaper than the paper's whose Cv and exact circulation time are at most
 one floor further from the reference than the paper point's; never a point dearer than the paper's
 nor a model choice; a failed point gets a row of the table's width; the mean of several runs (the
-reference's and the candidates' over three beds)."""
+reference's and the candidates' over three beds); the noise of a three-bed mean from pairs of points
+that are one model."""
 import importlib.util
 import os
 import tempfile
@@ -125,6 +126,22 @@ class CandidateRows(unittest.TestCase):
     def test_one_bed_no_candidates(self):
         done = [(("paper", ["--x"], 1), "paper-1")]
         self.assertEqual(wp.candidate_rows(done, [1], self.ref, FLOOR, "base"), [])
+
+    def test_the_noise_of_a_three_bed_mean_from_same_model_pairs(self):
+        # paper against skin1mm: means 0.62 and 0.70, so 0.08/0.70 apart in Cv and 0 in the rest;
+        # soft-kn500 against soft-kn500-skin1mm: the same runs, 0 apart
+        done = self.done([("paper", "paper"), ("skin1mm", "fast"), ("soft-kn500", "paper"), ("soft-kn500-skin1mm", "paper")])
+        noise = wp.mean_noise(done, [1, 2, 3])
+        self.assertEqual([p["points"] for p in noise["pairs"]], [["paper", "skin1mm"], ["soft-kn500", "soft-kn500-skin1mm"]])
+        self.assertAlmostEqual(noise["pairs"][0]["differences"]["cv"], 0.08 / 0.70)
+        self.assertAlmostEqual(noise["pairs"][1]["differences"]["cv"], 0.0)
+        self.assertAlmostEqual(noise["rms"]["cv"], (0.08 / 0.70) / np.sqrt(2.0))
+        self.assertAlmostEqual(noise["rms"]["circ_exact"], 0.0)
+
+    def test_no_noise_from_an_incomplete_pair_or_one_bed(self):
+        done = self.done([("paper", "paper"), ("skin1mm", "fast")], failed={("skin1mm", 3)})
+        self.assertEqual(wp.mean_noise(done, [1, 2, 3]), {})
+        self.assertEqual(wp.mean_noise([(("paper", ["--x"], 1), "paper-1"), (("skin1mm", ["--x"], 1), "fast-1")], [1]), {})
 
     def test_points_that_are_no_candidates_are_left_out(self):
         done = self.done([("radial8", "paper")])
