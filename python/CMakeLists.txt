@@ -33,7 +33,8 @@ foreach(_test "rfbcoating_results_round_trip_bad_inputs_and_whole_figures;test_r
               "fb_post_first_entry_windows_match_a_hand_made_run;test_fb_post_windows.py"
               "fb_compare_spread_tolerances_and_efolding_match_hand_values;test_fb_compare_tail.py"
               "umf_ramp_mean_over_beds_matches_hand_values;test_umf_ramp_seeds.py"
-              "fb_summary_cost_sums_the_pieces_of_a_continued_run;test_fb_solver_cost.py")
+              "fb_summary_cost_sums_the_pieces_of_a_continued_run;test_fb_solver_cost.py"
+              "rfbcoating_stops_a_script_of_another_checkout;test_checkout.py")
   list(GET _test 0 _name)
   list(GET _test 1 _file)
   add_test(NAME ${_name} COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/${_file})

@@ -15,21 +15,22 @@ the prediction is the median over the windows.
 The band is measured, not assumed. A single run of a chaotic bed is one draw, and the fits'
 covariance knows nothing of that: two beds of the same case differ at 1.5 s by several noise
 floors. So every bed of the committed 5 s runs of Fig. 9 at 1.8 u_mf (validation/results/paper/
-fig09.csv, seeds 1..N, N >= 2; three today) is predicted from its own first --until s, and the
-sample standard deviation of those N predictions, relative to their mean, is the spread of a
-single-run prediction. A single run's band: the fits' 2.5-97.5 % range over their covariances,
-joined over the windows, widened to +-2 spreads. The beds' mean prediction: +-2 spreads / sqrt(N).
-A of the fit is compared with A from the tracked particles' passes (rfbcoating.circulation), the
-renewal theory's own value.
+fig09.csv, seeds 1..N, N >= 2; three today) is predicted from its own first --until s. The sample
+standard deviation of those N predictions, relative to their mean, is how far one short run's
+prediction of the case's Cv (the beds' mean) spreads: a single run's band is the fits' 2.5-97.5 %
+range over their covariances, joined over the windows, widened to +-2 such spreads, and is reported
+against the beds' mean measured Cv (not asserted: a band made from the beds' own spread cannot
+fail for them). A of the fit is compared with A from the tracked particles' passes
+(rfbcoating.circulation), the renewal theory's own value.
 
-Asserted, on the committed runs (the quick mode too):
-  - the beds' mean prediction of Cv at --to against the beds' mean measured Cv there, within two
-    standard errors of their difference, 2 sqrt(s_pred^2 + s_meas^2) / sqrt(N), s_pred and s_meas
-    the beds' sample standard deviations of the predicted and of the measured Cv at --to;
-  - every bed's measured Cv at --to inside its own single-run band.
+Asserted, on the committed runs (the quick mode too): the beds' mean prediction of Cv at --to
+against their mean measured Cv there, within the 95 % bound of the paired difference, t(0.975,
+N - 1) s_d / sqrt(N), s_d the sample standard deviation over the beds of (prediction - its own
+long run). With three beds the bound is wide (t = 4.30): it tells a law that is wrong by some
+20 % at 5 s, not one wrong by 10 %.
 Full mode, besides: a short run made here (cases/rfb-reduced, 1.8 s, made when missing) from the
 seed-2 bed with the figures' spray cone (validation/paper/paper_runs.seed_bed), the way a user
-would predict: its measured Cv at --to (the beds' mean) inside its single-run band. Its first
+would predict, reported against the beds' mean like theirs. Its first
 1.8 s repeat Fig. 9's seed-2 run to the bit when the solver is the same, so it also shows whether
 the committed runs are reproduced here (its Cv against seed 2's at the samples both hold is
 reported, not asserted: fig09.csv keeps 6 digits).
@@ -52,6 +53,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.optimize import curve_fit  # noqa: E402
+from scipy.stats import t as t_dist  # noqa: E402
 
 from rfbcoating import circulation, results, runs  # noqa: E402
 
@@ -76,11 +78,15 @@ def long_runs():
         sys.exit(f"cv_prediction.py: cannot read the committed 5 s runs {LONG}: {e.strerror} "
                  "(validation/paper/fig09_cv_gas_velocity.py makes them)")
     beds = {}
-    for r in rows:
-        beds.setdefault(int(r.get("seed") or 1), []).append((float(r["time"]), float(r["cv"])))
+    try:
+        for r in rows:
+            beds.setdefault(int(float(r.get("seed") or 1)), []).append((float(r["time"]), float(r["cv"])))
+    except (KeyError, TypeError, ValueError) as e:
+        sys.exit(f"cv_prediction.py: {LONG}: a row without a number in its seed, time or cv column ({e})")
     if len(beds) < 2:
         sys.exit(f"cv_prediction.py: {LONG}: {len(beds)} bed(s) at u0_over_umf 1.8; the band needs the spread of at least 2")
-    return {k: (np.array([t for t, _ in v]), np.array([c for _, c in v])) for k, v in sorted(beds.items())}
+    # in time order (np.interp and the first part's slice need it)
+    return {k: (np.array([t for t, _ in sorted(v)]), np.array([c for _, c in sorted(v)])) for k, v in sorted(beds.items())}
 
 
 def short_run(folder):
@@ -175,8 +181,12 @@ def main():
     centrals = np.array([own[k][3] for k in beds])
     measured = np.array([np.interp(grid, *beds[k]) for k in beds])
     mean_pred, mean_meas = centrals.mean(axis=0), measured.mean(axis=0)
+    # what one short run's prediction of the case's Cv is off by: the beds' spread of predictions
     spread = centrals.std(axis=0, ddof=1) / mean_pred  # relative, per time
-    s_meas = measured.std(axis=0, ddof=1)
+    # the mean against the mean: each bed's prediction is paired with its own long run, so the
+    # standard error is that of the beds' differences, and N - 1 degrees of freedom set the bound
+    diff = centrals - measured
+    bound = t_dist.ppf(0.975, n - 1) * diff.std(axis=0, ddof=1) / math.sqrt(n)
 
     def band(central, lo, hi):
         return np.minimum(lo, central * (1 - 2 * spread)), np.maximum(hi, central * (1 + 2 * spread))
@@ -188,8 +198,8 @@ def main():
         ax.plot(tl, cvl, color=grey, lw=0.9, label=f"5 s run, seed {k} (Fig. 9, 1.8 u_mf)")
 
     def record(name, central, lo, hi, meas, fits, colour, single=True, fill=True):
-        """The entry of one prediction; a single run's is checked against its band (a mean's band
-        is no test of the mean: its difference against its standard error is, below)."""
+        """The entry of one prediction against `meas` (the beds' mean measured Cv): reported; the
+        test is the mean's, below (a band made from the beds' own spread cannot fail for them)."""
         entry = {"fits": fits, "cv_predicted_end": float(central[-1]), "band_end": [float(lo[-1]), float(hi[-1])],
                  "cv_measured_end": float(meas[-1]), "error_end": float(central[-1] / meas[-1] - 1),
                  "share_of_times_inside_band": float(np.mean((meas >= lo) & (meas <= hi))),
@@ -204,30 +214,27 @@ def main():
         print(f"cv_prediction: {name}: Cv at {a.to:g} s predicted {central[-1]:.4f} [{lo[-1]:.4f}, {hi[-1]:.4f}], "
               f"measured {meas[-1]:.4f} ({100 * entry['error_end']:+.1f} %); measured inside the band at "
               f"{100 * entry['share_of_times_inside_band']:.0f} % of the times")
-        if single and not (lo[-1] <= meas[-1] <= hi[-1]):
-            failures.append(f"{name}: the measured Cv at {a.to:g} s, {meas[-1]:.4f}, is outside its band "
-                            f"[{lo[-1]:.4f}, {hi[-1]:.4f}]")
         return entry
 
     colours = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
     for (k, (t, cv, fits, central, lo, hi)), m, colour in zip(own.items(), measured, colours * n):
-        report["beds"][str(k)] = record(f"seed {k}'s first part", central, *band(central, lo, hi), m, fits, colour,
-                                        fill=k == min(beds))
+        entry = record(f"seed {k}'s first part", central, *band(central, lo, hi), mean_meas, fits, colour,
+                       fill=k == min(beds))
+        entry["error_end_against_its_own_run"] = float(central[-1] / m[-1] - 1)
+        report["beds"][str(k)] = entry
 
-    # the beds' mean prediction against their mean measured Cv
-    half = 2 * spread * mean_pred / math.sqrt(n)
-    tolerance = 2 * math.sqrt((spread[-1] * mean_pred[-1]) ** 2 + s_meas[-1] ** 2) / math.sqrt(n)
-    report["mean of the beds"] = record(f"the {n} beds' mean", mean_pred, mean_pred - half, mean_pred + half,
+    # the beds' mean prediction against their mean measured Cv, within the 95 % bound of the
+    # paired difference
+    report["mean of the beds"] = record(f"the {n} beds' mean", mean_pred, mean_pred - bound, mean_pred + bound,
                                         mean_meas, None, "tab:red", single=False)
-    report["mean of the beds"].update({"difference_end": float(mean_pred[-1] - mean_meas[-1]),
-                                       "tolerance_end": tolerance})
-    if abs(mean_pred[-1] - mean_meas[-1]) > tolerance:
+    report["mean of the beds"].update({"difference_end": float(diff[:, -1].mean()), "bound_end": float(bound[-1])})
+    if abs(diff[:, -1].mean()) > bound[-1]:
         failures.append(f"the {n} beds' mean prediction of Cv at {a.to:g} s, {mean_pred[-1]:.4f}, is "
-                        f"{mean_pred[-1] - mean_meas[-1]:+.4f} from their mean measured {mean_meas[-1]:.4f}: more than "
-                        f"two standard errors of the difference ({tolerance:.4f})")
-    print(f"cv_prediction: spread of a single run's prediction at {a.to:g} s: {100 * spread[-1]:.1f} % "
-          f"({n} beds); of the measured Cv: {100 * s_meas[-1] / mean_meas[-1]:.1f} %; the mean's difference "
-          f"{mean_pred[-1] - mean_meas[-1]:+.4f}, tolerance {tolerance:.4f}")
+                        f"{diff[:, -1].mean():+.4f} from their mean measured {mean_meas[-1]:.4f}: beyond the 95 % bound "
+                        f"of the paired difference ({bound[-1]:.4f}, t with {n - 1} degrees of freedom)")
+    print(f"cv_prediction: a single run's prediction of the case's Cv at {a.to:g} s spreads by {100 * spread[-1]:.1f} % "
+          f"({n} beds; against its own run: {', '.join(f'{100 * (c / m - 1):+.1f}' for c, m in zip(centrals[:, -1], measured[:, -1]))} %); "
+          f"the mean's difference {diff[:, -1].mean():+.4f}, bound {bound[-1]:.4f}")
 
     if not a.quick:
         ts, cvs, res = short_run(a.short_run)
@@ -262,21 +269,23 @@ def main():
         os.path.join(ROOT, "validation", "results", "cv_prediction")
     os.makedirs(out, exist_ok=True)
     results.save_figure(fig, os.path.join(out, "cv_prediction.png"), dpi=110)
-    with open(os.path.join(out, "cv_prediction.csv.tmp"), "w", newline="") as f:
+    # temporaries of this process's own name: the quick mode runs in two ctests, maybe at once
+    tmp = f".{os.getpid()}.tmp"
+    with open(os.path.join(out, "cv_prediction.csv" + tmp), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["source", "time", "cv_predicted", "band_low", "band_high", "cv_measured"])
         w.writerows(out_rows)
-    os.replace(os.path.join(out, "cv_prediction.csv.tmp"), os.path.join(out, "cv_prediction.csv"))
+    os.replace(os.path.join(out, "cv_prediction.csv" + tmp), os.path.join(out, "cv_prediction.csv"))
     commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     summary = {"command": " ".join(["/usr/bin/python3", os.path.relpath(os.path.abspath(sys.argv[0]), ROOT)] + sys.argv[1:]),
                "commit": commit or "unknown", "date": datetime.date.today().isoformat(), "run_version": runs.RUN_VERSION,
                "until_s": a.until, "to_s": a.to, "beds": n,
                "simulated_time_saved": 1 - (a.until + 0.3) / (a.to + 0.3),
-               "prediction_spread_end": float(spread[-1]), "measured_spread_end": float(s_meas[-1] / mean_meas[-1]),
+               "prediction_spread_end": float(spread[-1]),
                "predictions": report, "failures": failures, "passed": not failures}
-    with open(os.path.join(out, "cv_prediction.json.tmp"), "w") as f:
+    with open(os.path.join(out, "cv_prediction.json" + tmp), "w") as f:
         json.dump(summary, f, indent=1)
-    os.replace(os.path.join(out, "cv_prediction.json.tmp"), os.path.join(out, "cv_prediction.json"))
+    os.replace(os.path.join(out, "cv_prediction.json" + tmp), os.path.join(out, "cv_prediction.json"))
     for f in failures:
         print("cv_prediction: FAIL " + f)
     print(f"cv_prediction: wrote {out}")

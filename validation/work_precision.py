@@ -25,10 +25,10 @@ points cheaper than it but for those with 8 radial cells, the fast point's neigh
 from all three beds too, and the presets are chosen from the errors of their mean
 quantities (presets()): one run's Cv wanders by more than the floor. The candidates that are one
 model (SAME_MODEL_PAIRS: with and without a 1 mm skin, which changes only the order of the sums)
-measure the noise of a three-bed mean (mean_noise()), reported beside the floor.
+measure how far two three-bed means of one model differ (mean_noise()), reported beside the floor.
 
 Output: validation/results/work_precision/ (work_precision.csv, work_precision.md: the table and the
-candidates' table with the noise of a three-bed mean,
+candidates' table with how far two three-bed means of one model differ,
 work_precision.json with the command, commit, date and run version, wp_<quantity>.png: cost
 against error with the Pareto front marked).
 Runs are reused when done (results/ and summary.txt of the run folder, same options and
@@ -241,8 +241,8 @@ def failure_reason(name, seed, base):
 def write_table(rows, floor, ref, path, candidates=(), noise=None):
     """The study as a Markdown table (docs/work-precision.md shows it): errors in per cent, bold
     when below the noise floor (not distinguishable from the reference); then the table of the
-    preset candidates over three beds, when there are any, with the noise of a three-bed mean
-    (mean_noise) below it."""
+    preset candidates over three beds, when there are any, with how far two three-bed means of one
+    model differ (mean_noise) below it."""
     lines = table_lines(rows, floor)
     lines += ["", f"Reference values: circulation time {ref['circ_paper']:.3f} s (paper's estimator) / "
               f"{ref['circ_exact']:.3f} s (exact), bed drop {ref['drop']:.0f} Pa, inner radius "
@@ -256,7 +256,8 @@ def write_table(rows, floor, ref, path, candidates=(), noise=None):
                          + " | ".join("%.1f" % (100 * noise["rms"][k]) for k in QUANTITIES) + " |")
             lines += ["", "The last line: the RMS difference between the three-bed means of two points that are one "
                       "model (" + ", ".join(f"{a} and {b}" for a, b in (p["points"] for p in noise["pairs"]))
-                      + ": the 1 mm skin changes only the order of the sums), the noise of a three-bed mean."]
+                      + ": the 1 mm skin changes only the order of the sums): how far two three-bed means "
+                      "of one model differ, the yardstick for a candidate's mean against the reference's."]
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(path + ".tmp", path)
@@ -345,8 +346,8 @@ PRESET_CANDIDATES = ("paper", "dt3e-5", "soft-kn1250", "soft-kn500", "soft-kn300
 
 # Pairs of candidates that are one model: a 1 mm neighbour skin changes only the order of the sums
 # (the lists are rebuilt before a pair can touch unseen), so the two points' three-bed means differ
-# by the wander of a three-bed mean alone. That is the noise a candidate's three-bed error is read
-# against; the noise floor is a single run's.
+# by the wander of three-bed means alone (sqrt(2) times one mean's noise): the yardstick for a
+# candidate's three-bed mean against the reference's; the noise floor is a single run's.
 SAME_MODEL_PAIRS = (("paper", "skin1mm"), ("soft-kn300", "soft-kn300-skin1mm"),
                     ("soft-kn300-steps4", "soft-kn300-steps4-skin1mm"), ("soft-kn500", "soft-kn500-skin1mm"),
                     ("soft-kn500-steps4", "soft-kn500-steps4-skin1mm"))
@@ -354,8 +355,8 @@ SAME_MODEL_PAIRS = (("paper", "skin1mm"), ("soft-kn300", "soft-kn300-skin1mm"),
 
 def mean_noise(done, seeds):
     """Per SAME_MODEL_PAIRS pair whose six runs all finished, the difference of the two three-bed
-    means (errors(), the second as the reference), and their RMS over the pairs: the noise of a
-    three-bed mean, measured. {} with fewer than two beds or no complete pair."""
+    means (errors(), the second as the reference), and their RMS over the pairs: how far two
+    three-bed means of one model differ, measured. {} with fewer than two beds or no complete pair."""
     folders = {}
     for (name, _, seed), folder in done:
         folders[(name, seed)] = folder

@@ -4,8 +4,8 @@ fast is the cheapest point of the numerics within two noise floors of the refere
 is, the cheapest point cheaper than the paper's whose Cv and exact circulation time are at most
 one floor further from the reference than the paper point's; never a point dearer than the paper's
 nor a model choice; a failed point gets a row of the table's width; the mean of several runs (the
-reference's and the candidates' over three beds); the noise of a three-bed mean from pairs of points
-that are one model."""
+reference's and the candidates' over three beds); how far two three-bed means of one model differ,
+from pairs of points that are one model."""
 import importlib.util
 import os
 import tempfile
@@ -127,7 +127,7 @@ class CandidateRows(unittest.TestCase):
         done = [(("paper", ["--x"], 1), "paper-1")]
         self.assertEqual(wp.candidate_rows(done, [1], self.ref, FLOOR, "base"), [])
 
-    def test_the_noise_of_a_three_bed_mean_from_same_model_pairs(self):
+    def test_how_far_the_means_of_same_model_pairs_differ(self):
         # paper against skin1mm: means 0.62 and 0.70, so 0.08/0.70 apart in Cv and 0 in the rest;
         # soft-kn500 against soft-kn500-skin1mm: the same runs, 0 apart
         done = self.done([("paper", "paper"), ("skin1mm", "fast"), ("soft-kn500", "paper"), ("soft-kn500-skin1mm", "paper")])
