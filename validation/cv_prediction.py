@@ -177,8 +177,8 @@ def main():
     own = {}
     for k, (tl, cvl) in beds.items():
         pick = tl <= a.until + 1e-9
-        own[k] = (tl[pick], cvl[pick]) + predict(tl[pick], cvl[pick], a.until, grid, rng)
-    centrals = np.array([own[k][3] for k in beds])
+        own[k] = predict(tl[pick], cvl[pick], a.until, grid, rng)  # fits, central, low, high
+    centrals = np.array([own[k][1] for k in beds])
     measured = np.array([np.interp(grid, *beds[k]) for k in beds])
     mean_pred, mean_meas = centrals.mean(axis=0), measured.mean(axis=0)
     # what one short run's prediction of the case's Cv is off by: the beds' spread of predictions
@@ -212,12 +212,12 @@ def main():
             ax.fill_between(grid, lo, hi, color=colour, alpha=0.12 if single else 0.3,
                             label=f"band of {name}")
         print(f"cv_prediction: {name}: Cv at {a.to:g} s predicted {central[-1]:.4f} [{lo[-1]:.4f}, {hi[-1]:.4f}], "
-              f"measured {meas[-1]:.4f} ({100 * entry['error_end']:+.1f} %); measured inside the band at "
+              f"the beds' mean measured {meas[-1]:.4f} ({100 * entry['error_end']:+.1f} %); inside the band at "
               f"{100 * entry['share_of_times_inside_band']:.0f} % of the times")
         return entry
 
     colours = ("tab:blue", "tab:green", "tab:purple", "tab:brown")
-    for (k, (t, cv, fits, central, lo, hi)), m, colour in zip(own.items(), measured, colours * n):
+    for (k, (fits, central, lo, hi)), m, colour in zip(own.items(), measured, colours * n):
         entry = record(f"seed {k}'s first part", central, *band(central, lo, hi), mean_meas, fits, colour,
                        fill=k == min(beds))
         entry["error_end_against_its_own_run"] = float(central[-1] / m[-1] - 1)
